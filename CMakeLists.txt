@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(shaker VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: the physics runs are long and the benchmarks must measure optimised code.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SHAKER_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(SHAKER_NATIVE_ARCH "Tune for the build machine (-march=native)" OFF)
+option(SHAKER_OPENMP "Enable the OpenMP path of the native backend" ON)
+
+# No -ffast-math anywhere: it removes the NaN/Inf checks the stability guard relies on.
+add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Warray-bounds positives inside libstdc++'s _Rb_tree for nlohmann::json
+# initializer lists (GCC bug 107138 family); real out-of-bounds accesses are caught by the ASan CI pass.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-array-bounds)
+endif()
+if(SHAKER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SHAKER_NATIVE_ARCH)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(box2d 2.4 REQUIRED)
+find_package(Threads REQUIRED)
+if(SHAKER_OPENMP)
+  find_package(OpenMP REQUIRED)
+endif()
+
+# Build provenance recorded in every result.json.
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE SHAKER_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SHAKER_GIT_DESCRIBE)
+  set(SHAKER_GIT_DESCRIBE "unknown")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+set(SHAKER_BUILD_FLAGS "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
+if(SHAKER_SANITIZE)
+  string(APPEND SHAKER_BUILD_FLAGS " -fsanitize=address,undefined")
+endif()
+if(SHAKER_NATIVE_ARCH)
+  string(APPEND SHAKER_BUILD_FLAGS " -march=native")
+endif()
+
+add_subdirectory(src)
+add_subdirectory(native_backend)
+add_subdirectory(box2d_backend)
+add_subdirectory(src/app)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

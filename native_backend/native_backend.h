@@ -1,0 +1,18 @@
+#pragma once
+// Entry points of the native soft-sphere DEM backend (the backend table's "native" row).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "backend/backend.h"
+
+namespace shaker {
+
+std::unique_ptr<Backend> create_native_backend(const Scene& scene, int threads);
+nlohmann::json describe_native(const Scene& scene);
+std::vector<std::string> native_ignored_fields(const Scene& scene);
+
+}  // namespace shaker

@@ -1,0 +1,71 @@
+#pragma once
+// The small interface both backends implement. A backend is created from a resolved Scene, advances
+// one step at a time, and reports state and wall loads in SI. It records wall loads only while an
+// observer asked for them (record_wall_loads(true)), so a scene pays only for what it requests.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "backend/particle_state.h"
+#include "backend/wall_loads.h"
+#include "scene/scene.h"
+
+namespace shaker {
+
+/// A numerical failure detected at run time (exit status 3, result status "unstable").
+struct NumericalFailure {
+  std::string kind;   ///< "nan", "overlap", "energy", "escape"
+  long step = 0;
+  int particle = -1;
+  double value = 0;   ///< the offending overlap fraction, energy ratio, ...
+  std::string message;
+  nlohmann::json to_json() const {
+    return {{"kind", kind}, {"step", step}, {"particle", particle}, {"value", value}, {"message", message}};
+  }
+};
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+
+  virtual std::string name() const = 0;
+  /// The time step (s). For a vibrated scene a cycle is a whole number of steps.
+  virtual double dt() const = 0;
+  virtual double time() const = 0;
+  virtual long steps_taken() const = 0;
+  /// From now on the container follows the vibration (ramped from the current time).
+  virtual void start_vibration() = 0;
+  /// Advances one step. Check failure() afterwards.
+  virtual void step() = 0;
+  virtual const NumericalFailure* failure() const = 0;
+
+  virtual void read_state(ParticleState& out) const = 0;
+  virtual ContainerState container() const = 0;
+  virtual void record_wall_loads(bool on) = 0;
+  /// Loads of the last step; all zero unless record_wall_loads(true).
+  virtual const WallLoads& wall_loads() const = 0;
+
+  /// What actually ran: force kernels, bookkeeping, effective settings (JSON for result.json).
+  virtual nlohmann::json active() const = 0;
+  /// Contacts currently active (for benchmarks: contacts per particle-step).
+  virtual long contact_count() const = 0;
+  /// Neighbour-list rebuilds so far (0 where the backend has none of its own).
+  virtual long neighbour_rebuilds() const { return 0; }
+};
+
+/// One row of the backend table.
+struct BackendEntry {
+  std::string name;
+  std::string description;
+  std::unique_ptr<Backend> (*create)(const Scene&, int threads);
+  /// Effective settings and derived values this backend would use (printed by validate).
+  nlohmann::json (*describe)(const Scene&);
+  /// JSON pointers of the spec's leaves this backend does not use.
+  std::vector<std::string> (*ignored_fields)(const Scene&);
+};
+
+}  // namespace shaker

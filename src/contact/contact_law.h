@@ -1,0 +1,63 @@
+#pragma once
+// A contact model resolved for one scene: the plain parameters every kernel reads, the
+// calibration that makes models comparable, and the derived values reported by `validate`.
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "contact/contact_model.h"
+#include "contact/linear_contact.h"
+#include "scene/scene.h"
+
+namespace shaker {
+
+/// Kernel parameters of one pair type. Units depend on the role (stated per field).
+struct PairLaw {
+  double k_n = 0;      ///< linear: N/m; hertz: N/m^1.5 (F = k_n delta^1.5)
+  double nu_n = 0;     ///< constant dashpot: N s/m; hertz dashpot: N s/m^1.25 (F = nu_n delta^0.25 ddelta)
+  double k_t = 0;      ///< spring_coulomb: N/m; mindlin: N/m^1.5 (stiffness k_t sqrt(delta))
+  double mu = 0;       ///< Coulomb coefficient
+  double gamma_t = 0;  ///< viscous_coulomb: N s/m
+};
+
+/// Restitution and contact time of a pair at a reference impact speed, as the resolved law gives them.
+struct ImpactFigures {
+  double m_eff = 0, e = 0, t_c = 0;
+};
+
+struct ResolvedContact {
+  ContactModelDef model;
+  bool clamp = false;     ///< normal force clamped at >= 0
+  PairLaw pp, pw;
+  double v_ref = 0;       ///< reference impact speed of the calibration (m/s)
+  ImpactFigures pp_mean, pw_mean, pp_small, pp_large;  ///< pairs of d_mean, d_mean-wall, d_min, d_max
+  double e_compressive_pw = 0;  ///< compressive rebound ratio of the mean wall contact (linear model)
+  double dt_stable = 0;         ///< largest stable dt of the stiffest mode (s)
+  std::string stiffest_mode;    ///< which mode sets dt_stable
+  nlohmann::json to_json() const;
+};
+
+/// Resolves the scene's contact model. The paper's model uses the spec's k, nu (or nu from e)
+/// directly; every other model is calibrated to the paper model's mean-pair e and t_c at v_ref.
+ResolvedContact resolve_contact(const Scene& scene);
+
+/// Normal impact of a resolved law by fine numerical integration (any normal/damping role).
+ImpactFigures simulate_normal_impact(const ContactModelDef& model, const PairLaw& law, double m_eff, double v0,
+                                     bool clamp);
+
+/// The snapped time step of the native backend.
+struct TimeStepPlan {
+  double dt = 0;            ///< s, snapped
+  double dt_requested = 0;  ///< s
+  long steps_per_cycle = 0; ///< 0 when the container does not vibrate
+  double dt_over_tc = 0;    ///< dt / t_c of the mean particle pair
+};
+TimeStepPlan plan_time_step(const Scene& scene, const ResolvedContact& law);
+
+/// Effective mass of the pair (d1, d2), or of a particle against a wall (d2 = 0).
+double pair_effective_mass(const Scene& scene, double d1, double d2);
+/// 1 + m R^2 / I: 3.5 for a solid sphere, 3 for a disc. The tangential spring rings sqrt of this faster.
+double rotational_factor(Inertia inertia);
+
+}  // namespace shaker

@@ -1,0 +1,149 @@
+#include "scene/json_object.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "util/spec_error.h"
+
+namespace shaker {
+
+using nlohmann::json;
+
+bool Range::contains(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (lo_open ? !(v > lo) : !(v >= lo)) return false;
+  if (hi_open ? !(v < hi) : !(v <= hi)) return false;
+  return true;
+}
+
+static std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string Range::text() const {
+  bool lo_inf = std::isinf(lo), hi_inf = std::isinf(hi);
+  if (lo_inf && hi_inf) return "finite";
+  if (hi_inf) return std::string(lo_open ? "> " : ">= ") + num(lo);
+  if (lo_inf) return std::string(hi_open ? "< " : "<= ") + num(hi);
+  return std::string("in ") + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]");
+}
+
+std::string json_type_name(const json& v) {
+  if (v.is_number()) return "number";
+  if (v.is_string()) return "string";
+  if (v.is_boolean()) return "boolean";
+  if (v.is_array()) return "array";
+  if (v.is_object()) return "object";
+  return "null";
+}
+
+JsonObject::JsonObject(const json& j, std::string path) : j_(&j), path_(std::move(path)) {
+  if (!j.is_object())
+    throw SpecError(path_.empty() ? "/" : path_, "expected an object, got " + json_type_name(j));
+}
+
+std::optional<double> JsonObject::number(const std::string& key, Range r) {
+  known_.insert(key);
+  if (!j_->contains(key)) return std::nullopt;
+  const json& v = (*j_)[key];
+  if (!v.is_number())
+    throw SpecError(path_of(key), "expected a number, got " + json_type_name(v) + " " + v.dump());
+  double x = v.get<double>();
+  if (!r.contains(x))
+    throw SpecError(path_of(key), "must be " + r.text() + ", got " + num(x));
+  return x;
+}
+
+double JsonObject::number(const std::string& key, Range r, double def) {
+  return number(key, r).value_or(def);
+}
+
+std::optional<long long> JsonObject::integer(const std::string& key, Range r) {
+  known_.insert(key);
+  if (!j_->contains(key)) return std::nullopt;
+  const json& v = (*j_)[key];
+  if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()))
+    throw SpecError(path_of(key), "expected an integer, got " + json_type_name(v) + " " + v.dump());
+  double x = v.get<double>();
+  if (!r.contains(x))
+    throw SpecError(path_of(key), "must be " + r.text() + ", got " + num(x));
+  return static_cast<long long>(x);
+}
+
+long long JsonObject::integer(const std::string& key, Range r, long long def) {
+  return integer(key, r).value_or(def);
+}
+
+bool JsonObject::boolean(const std::string& key, bool def) {
+  known_.insert(key);
+  if (!j_->contains(key)) return def;
+  const json& v = (*j_)[key];
+  if (!v.is_boolean())
+    throw SpecError(path_of(key), "expected true or false, got " + json_type_name(v) + " " + v.dump());
+  return v.get<bool>();
+}
+
+static std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+std::optional<std::string> JsonObject::string(const std::string& key, const std::vector<std::string>& allowed) {
+  known_.insert(key);
+  if (!j_->contains(key)) return std::nullopt;
+  const json& v = (*j_)[key];
+  if (!v.is_string())
+    throw SpecError(path_of(key), "expected a string, got " + json_type_name(v) + " " + v.dump());
+  std::string s = v.get<std::string>();
+  if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
+    std::string hint = did_you_mean(s, allowed);
+    throw SpecError(path_of(key), "unknown value \"" + s + "\"" +
+                                      (hint.empty() ? "" : "; did you mean \"" + hint + "\"?") +
+                                      " (allowed: " + join(allowed) + ")");
+  }
+  return s;
+}
+
+std::string JsonObject::string(const std::string& key, const std::vector<std::string>& allowed,
+                               const std::string& def) {
+  return string(key, allowed).value_or(def);
+}
+
+std::optional<JsonObject> JsonObject::object(const std::string& key) {
+  known_.insert(key);
+  if (!j_->contains(key)) return std::nullopt;
+  return JsonObject((*j_)[key], path_of(key));
+}
+
+const json* JsonObject::raw(const std::string& key) {
+  known_.insert(key);
+  if (!j_->contains(key)) return nullptr;
+  return &(*j_)[key];
+}
+
+std::string JsonObject::one_of(const std::vector<std::string>& keys) {
+  std::string found;
+  for (const auto& k : keys) {
+    if (!j_->contains(k)) continue;
+    if (!found.empty())
+      throw SpecError(path_of(k), "give only one of " + join(keys) + " (both \"" + found + "\" and \"" + k + "\" are set)");
+    found = k;
+  }
+  return found;
+}
+
+void JsonObject::finish() const {
+  std::vector<std::string> known(known_.begin(), known_.end());
+  for (auto it = j_->begin(); it != j_->end(); ++it) {
+    if (known_.count(it.key())) continue;
+    std::string hint = did_you_mean(it.key(), known);
+    throw SpecError(path_of(it.key()), "unknown key" + (hint.empty() ? "" : "; did you mean \"" + hint + "\"?") +
+                                           " (allowed here: " + join(known) + ")");
+  }
+}
+
+}  // namespace shaker

@@ -1,0 +1,147 @@
+#pragma once
+// The common scene: pure data, SI units throughout (m, kg, s, N, rad).
+// Both backends are created from a resolved Scene; nothing else crosses the interface.
+// Defaults live here, in the member initialisers, and nowhere else.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace shaker {
+
+/// How mass and moment of inertia follow from the diameter.
+/// Mass is always that of a solid sphere, m = rho*pi*d^3/6 (the paper's choice);
+/// the option changes only the moment of inertia.
+enum class Inertia {
+  SolidSphere,  ///< I = m d^2 / 10 (the paper)
+  Disc,         ///< I = m d^2 / 8  (a uniform disc of the same mass)
+};
+
+/// One explicitly placed particle (verification scenes). Position in the container frame.
+struct ParticleInit {
+  double x = 0, y = 0;        ///< centre (m)
+  double d = 1e-3;            ///< diameter (m)
+  double vx = 0, vy = 0;      ///< velocity (m/s)
+  double omega = 0;           ///< angular velocity (rad/s), counter-clockwise positive
+};
+
+struct ParticleSpec {
+  int count = 0;                    ///< number of particles (generated packing)
+  double bed_depth_over_d = 0;      ///< alternative to count: N = (H/d)(W/d), as in Table 1
+  double d_min = 0.9e-3;            ///< smallest diameter (m), uniform distribution
+  double d_max = 1.1e-3;            ///< largest diameter (m)
+  double density = 2500;            ///< kg/m^3
+  Inertia inertia = Inertia::SolidSphere;
+  std::vector<ParticleInit> list;   ///< explicit particles; when non-empty, count = list.size()
+  double d_mean() const;            ///< mean diameter (m): (d_min+d_max)/2, or the list's mean
+};
+
+/// The container: a floor at y = 0 and vertical side walls at x = 0 and x = width,
+/// all moving together vertically as y_c(t). Walls are rigid planes.
+struct ContainerSpec {
+  bool present = true;
+  double width = 0.05;          ///< inner width W (m)
+  double wall_height = 0.1;     ///< height of the side walls above the floor (m)
+  bool floor = true, left = true, right = true;
+};
+
+/// Vertical container motion y_c = a sin(2 pi f tau), tau counted from the end of settling.
+/// The amplitude ramps from 0 to a over ramp_cycles so that the velocity starts continuous.
+struct VibrationSpec {
+  double frequency = 0;     ///< f (Hz); 0 = static container
+  double amplitude = 0;     ///< a (m)
+  double ramp_cycles = 1;   ///< cycles of linear amplitude ramp at the start of shaking
+  bool active() const { return frequency > 0 && amplitude > 0; }
+  double gamma(double g) const;   ///< Gamma = a (2 pi f)^2 / g
+};
+
+/// Contact parameters of one pair type (particle-particle or particle-wall).
+struct MaterialPair {
+  double k_n = 0;           ///< normal stiffness (N/m)
+  double nu_n = 0;          ///< normal dashpot coefficient (N s/m), constant (not mass-scaled)
+  std::optional<double> restitution;  ///< when given instead of nu_n: nu_n derived for the mean pair
+  double k_t = 0;           ///< tangential stiffness (N/m)
+  double mu = 0;            ///< Coulomb friction coefficient
+};
+
+struct Materials {
+  MaterialPair pp;  ///< particle-particle
+  MaterialPair pw;  ///< particle-wall
+};
+
+/// Time step: given in seconds or as a fraction of the mean-pair contact time, then snapped
+/// so that a vibration cycle is a whole number of steps.
+struct TimeStepSpec {
+  std::optional<double> dt;                  ///< requested dt (s)
+  std::optional<double> fraction_of_contact; ///< requested dt / t_c
+};
+
+/// Settling: the container is held still until the kinetic energy per particle falls below
+/// ke_per_particle_over_mgd * (m g d) of the mean particle (checked every check_interval_s),
+/// or max_time elapses (then the run is flagged "unsettled" in the result, not refused).
+struct SettleSpec {
+  double min_time = 0.05;            ///< s
+  double max_time = 1.0;             ///< s
+  double ke_per_particle_over_mgd = 1e-3;
+  double check_interval = 0.01;      ///< s
+};
+
+struct RunLength {
+  SettleSpec settle;
+  bool settle_enabled = true;
+  int warmup_cycles = 5;
+  int measure_cycles = 200;
+  double duration = 0;   ///< s; for scenes without vibration (then cycles are unused)
+};
+
+struct OutputSpec {
+  int frames_every_cycles = 0;   ///< 0 = no frame dumps
+};
+
+/// Settings only the native backend has.
+struct NativeSettings {
+  bool clamp_normal = false;      ///< no tensile normal force (F_n >= 0)
+  double skin_over_d = 0.2;       ///< Verlet skin as a fraction of the mean diameter
+  double max_overlap_fraction = 0.1;  ///< runtime guard: overlap / min(d) above this stops the run
+  double ke_blowup_factor = 100;  ///< runtime guard: KE above this times the energy scale stops the run
+  int guard_interval = 64;        ///< steps between runtime guard checks
+};
+
+/// Settings only the Box2D backend has.
+struct Box2DSettings {
+  int steps_per_cycle = 2000;
+  int velocity_iterations = 8;
+  int position_iterations = 3;
+  std::optional<double> restitution_threshold;  ///< m/s; default from g dt / (1 - e)
+  double length_unit = 1e-3;      ///< metres per Box2D length unit
+  double static_dt = 2.5e-5;      ///< step (s) for scenes without vibration
+  double wall_thickness_over_d = 5;
+};
+
+struct Scene {
+  std::string description;
+  ParticleSpec particles;
+  ContainerSpec container;
+  VibrationSpec vibration;
+  Materials materials;
+  std::string contact_model = "paper_linear";
+  TimeStepSpec time_step;
+  RunLength run;
+  std::vector<std::string> observables;
+  OutputSpec outputs;
+  double gravity = 9.81;           ///< m/s^2, acting in -y
+  std::uint64_t seed = 1;
+  std::string backend = "native";
+  NativeSettings native;
+  Box2DSettings box2d;
+
+  nlohmann::json source;           ///< the spec as written (after --set overrides)
+  std::vector<std::string> leaves; ///< JSON pointers of every leaf in `source`
+
+  bool wants(const std::string& observable) const;
+};
+
+}  // namespace shaker

@@ -1,0 +1,345 @@
+#include "scene/scene_json.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "contact/contact_model.h"
+#include "scene/json_object.h"
+#include "util/spec_error.h"
+
+namespace shaker {
+
+using nlohmann::json;
+
+json load_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SpecError(path, "cannot open the spec file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  try {
+    return json::parse(ss.str());
+  } catch (const json::parse_error& e) {
+    // nlohmann reports the byte offset; translate it to line:column for humans.
+    std::string text = ss.str();
+    std::size_t pos = std::min<std::size_t>(e.byte, text.size());
+    int line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < pos; ++i) {
+      if (text[i] == '\n') ++line, col = 1; else ++col;
+    }
+    throw SpecError(path, "malformed JSON at line " + std::to_string(line) + ", column " + std::to_string(col) +
+                              ": " + e.what());
+  }
+}
+
+void apply_override(json& spec, const std::string& assignment) {
+  auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SpecError("--set", "expected json.path=value, got \"" + assignment + "\"");
+  std::string path = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  json v;
+  try {
+    v = json::parse(value);
+  } catch (const json::parse_error&) {
+    v = value;  // a bare word is a string
+  }
+  json* node = &spec;
+  std::stringstream ps(path);
+  std::string part;
+  std::vector<std::string> parts;
+  while (std::getline(ps, part, '.')) parts.push_back(part);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (!node->is_object()) throw SpecError("--set " + path, "\"" + parts[i] + "\" is inside a non-object");
+    if (i + 1 == parts.size()) (*node)[parts[i]] = v;
+    else node = &(*node)[parts[i]];
+  }
+}
+
+static void collect_leaves(const json& j, const std::string& path, std::vector<std::string>& out) {
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) collect_leaves(it.value(), path + "/" + it.key(), out);
+  } else if (j.is_array() && !j.empty() && j[0].is_object()) {
+    for (std::size_t i = 0; i < j.size(); ++i) collect_leaves(j[i], path + "/" + std::to_string(i), out);
+  } else {
+    out.push_back(path);
+  }
+}
+
+std::vector<std::string> json_leaves(const json& j) {
+  std::vector<std::string> out;
+  collect_leaves(j, "", out);
+  return out;
+}
+
+namespace {
+
+const Range kPos = Range::positive();
+const Range kNonNeg = Range::non_negative();
+
+void parse_particles(JsonObject o, Scene& s) {
+  ParticleSpec& p = s.particles;
+  p.density = o.number("density", kPos, p.density);
+  p.inertia = o.string("inertia", {"solid_sphere", "disc"}, "solid_sphere") == "disc" ? Inertia::Disc
+                                                                                       : Inertia::SolidSphere;
+  if (const json* dj = o.raw("diameter")) {
+    std::string path = o.path_of("diameter");
+    if (dj->is_number()) {
+      double d = dj->get<double>();
+      if (!(d > 0) || !std::isfinite(d)) throw SpecError(path, "must be > 0, got " + dj->dump());
+      p.d_min = p.d_max = d;
+    } else {
+      JsonObject d(*dj, path);
+      auto lo = d.number("min", kPos), hi = d.number("max", kPos);
+      if (!lo) throw SpecError(path + "/min", "required (smallest diameter, m, > 0)");
+      if (!hi) throw SpecError(path + "/max", "required (largest diameter, m, > 0)");
+      p.d_min = *lo, p.d_max = *hi;
+      d.finish();
+      if (p.d_min > p.d_max)
+        throw SpecError(path + "/min", "must be <= max (" + std::to_string(p.d_max) + "), got " + std::to_string(p.d_min));
+    }
+  }
+  std::string which = o.one_of({"count", "bed_depth_over_d", "list"});
+  if (which.empty()) throw SpecError(o.path_of("count"), "give one of count, bed_depth_over_d or list");
+  auto count = o.integer("count", Range::closed(1, 1e7));
+  auto depth = o.number("bed_depth_over_d", Range::open_closed(0, 1e5));
+  const json* list = o.raw("list");
+  if (count) p.count = static_cast<int>(*count);
+  if (list) {
+    std::string lpath = o.path_of("list");
+    if (!list->is_array() || list->empty()) throw SpecError(lpath, "expected a non-empty array of particles");
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      JsonObject q((*list)[i], lpath + "/" + std::to_string(i));
+      ParticleInit pi;
+      pi.x = q.number("x", Range{}).value_or(NAN);
+      pi.y = q.number("y", Range{}).value_or(NAN);
+      if (std::isnan(pi.x) || std::isnan(pi.y)) throw SpecError(q.path_of(std::isnan(pi.x) ? "x" : "y"), "required (m)");
+      pi.d = q.number("d", kPos, p.d_min == p.d_max ? p.d_min : NAN);
+      if (std::isnan(pi.d)) throw SpecError(q.path_of("d"), "required (m, > 0) when the diameter is a range");
+      pi.vx = q.number("vx", Range{}, 0);
+      pi.vy = q.number("vy", Range{}, 0);
+      pi.omega = q.number("omega", Range{}, 0);
+      q.finish();
+      p.list.push_back(pi);
+    }
+    p.count = static_cast<int>(p.list.size());
+  }
+  if (depth) p.bed_depth_over_d = *depth;
+  if (!p.list.empty()) {
+    auto [lo, hi] = std::minmax_element(p.list.begin(), p.list.end(),
+                                        [](const ParticleInit& a, const ParticleInit& b) { return a.d < b.d; });
+    p.d_min = lo->d, p.d_max = hi->d;
+  }
+  o.finish();
+}
+
+void parse_container(JsonObject o, Scene& s, double d) {
+  ContainerSpec& c = s.container;
+  std::string w = o.one_of({"width", "width_over_d"});
+  if (w.empty()) throw SpecError(o.path_of("width"), "give width (m) or width_over_d");
+  if (auto v = o.number("width", kPos)) c.width = *v;
+  if (auto v = o.number("width_over_d", kPos)) c.width = *v * d;
+  o.one_of({"wall_height", "wall_height_over_d"});
+  c.wall_height = 100 * d;
+  if (auto v = o.number("wall_height", kPos)) c.wall_height = *v;
+  if (auto v = o.number("wall_height_over_d", kPos)) c.wall_height = *v * d;
+  if (const json* walls = o.raw("walls")) {
+    std::string path = o.path_of("walls");
+    if (!walls->is_array()) throw SpecError(path, "expected an array of \"floor\", \"left\", \"right\"");
+    c.floor = c.left = c.right = false;
+    for (std::size_t i = 0; i < walls->size(); ++i) {
+      const json& wj = (*walls)[i];
+      std::string name = wj.is_string() ? wj.get<std::string>() : "";
+      if (name == "floor") c.floor = true;
+      else if (name == "left") c.left = true;
+      else if (name == "right") c.right = true;
+      else throw SpecError(path + "/" + std::to_string(i), "unknown wall " + wj.dump() + " (allowed: floor, left, right)");
+    }
+  }
+  o.finish();
+  if (c.width <= s.particles.d_max)
+    throw SpecError(o.path_of(w), "container narrower than the largest particle (" + std::to_string(c.width) +
+                                      " m <= d_max " + std::to_string(s.particles.d_max) + " m)");
+}
+
+void parse_vibration(JsonObject o, Scene& s, double d) {
+  VibrationSpec& v = s.vibration;
+  v.frequency = o.number("frequency", Range::closed(0, 1e5), 0);
+  std::string which = o.one_of({"amplitude", "amplitude_over_d", "gamma"});
+  double a = 0;
+  if (auto x = o.number("amplitude", kNonNeg)) a = *x;
+  if (auto x = o.number("amplitude_over_d", kNonNeg)) a = *x * d;
+  if (auto x = o.number("gamma", kNonNeg)) {
+    if (v.frequency <= 0) throw SpecError(o.path_of("gamma"), "needs frequency > 0");
+    double w = 2 * M_PI * v.frequency;
+    a = *x * s.gravity / (w * w);
+  }
+  v.amplitude = a;
+  v.ramp_cycles = o.number("ramp_cycles", Range::closed(0, 1000), 1);
+  o.finish();
+  if (a > 0 && v.frequency <= 0)
+    throw SpecError(o.path_of(which), "an amplitude needs frequency > 0 (got frequency 0)");
+}
+
+MaterialPair parse_pair(JsonObject o) {
+  MaterialPair m;
+  auto k_n = o.number("k_n", kPos);
+  if (!k_n) throw SpecError(o.path_of("k_n"), "required (normal stiffness, N/m, > 0)");
+  m.k_n = *k_n;
+  std::string damp = o.one_of({"nu_n", "restitution"});
+  if (damp.empty()) throw SpecError(o.path_of("nu_n"), "give nu_n (N s/m, >= 0) or restitution (in (0, 1])");
+  m.nu_n = o.number("nu_n", kNonNeg, 0);
+  m.restitution = o.number("restitution", Range::open_closed(0, 1));
+  m.k_t = o.number("k_t", kNonNeg, m.k_n);
+  m.mu = o.number("mu", Range::closed(0, 1e3), 0);
+  o.finish();
+  return m;
+}
+
+void parse_materials(JsonObject o, Scene& s) {
+  auto pp = o.object("particle_particle");
+  if (!pp) throw SpecError(o.path_of("particle_particle"), "required");
+  s.materials.pp = parse_pair(*pp);
+  if (auto pw = o.object("particle_wall")) s.materials.pw = parse_pair(*pw);
+  else s.materials.pw = s.materials.pp;
+  o.finish();
+}
+
+void parse_time_step(JsonObject o, Scene& s) {
+  std::string which = o.one_of({"dt", "fraction_of_contact_time"});
+  if (which.empty()) throw SpecError(o.path_of("dt"), "give dt (s) or fraction_of_contact_time");
+  s.time_step.dt = o.number("dt", Range::open_closed(0, 1));
+  s.time_step.fraction_of_contact = o.number("fraction_of_contact_time", Range::open_closed(0, 10));
+  o.finish();
+}
+
+void parse_run(JsonObject o, Scene& s) {
+  RunLength& r = s.run;
+  if (const json* st = o.raw("settle")) {
+    std::string path = o.path_of("settle");
+    if (st->is_boolean()) {
+      r.settle_enabled = st->get<bool>();
+    } else {
+      JsonObject so(*st, path);
+      r.settle.min_time = so.number("min_time", kNonNeg, r.settle.min_time);
+      r.settle.max_time = so.number("max_time", kNonNeg, r.settle.max_time);
+      r.settle.ke_per_particle_over_mgd = so.number("ke_per_particle_over_mgd", kPos, r.settle.ke_per_particle_over_mgd);
+      r.settle.check_interval = so.number("check_interval", kPos, r.settle.check_interval);
+      so.finish();
+      if (r.settle.min_time > r.settle.max_time)
+        throw SpecError(path + "/min_time", "must be <= max_time");
+    }
+  }
+  r.warmup_cycles = static_cast<int>(o.integer("warmup_cycles", Range::closed(0, 1e7), r.warmup_cycles));
+  r.measure_cycles = static_cast<int>(o.integer("measure_cycles", Range::closed(0, 1e8), r.measure_cycles));
+  r.duration = o.number("duration", Range::closed(0, 1e6), 0);
+  o.finish();
+}
+
+const std::vector<std::string> kObservables = {"displacement_field", "convection", "wall_shear",
+                                               "wall_contacts",      "bed_state",  "momentum_closure"};
+
+void parse_native(JsonObject o, Scene& s) {
+  NativeSettings& n = s.native;
+  n.clamp_normal = o.boolean("clamp_normal", n.clamp_normal);
+  n.skin_over_d = o.number("skin_over_d", Range::closed(0, 10), n.skin_over_d);
+  n.max_overlap_fraction = o.number("max_overlap_fraction", Range::open_closed(0, 1), n.max_overlap_fraction);
+  n.ke_blowup_factor = o.number("ke_blowup_factor", kPos, n.ke_blowup_factor);
+  n.guard_interval = static_cast<int>(o.integer("guard_interval", Range::closed(1, 1e6), n.guard_interval));
+  o.finish();
+}
+
+void parse_box2d(JsonObject o, Scene& s) {
+  Box2DSettings& b = s.box2d;
+  b.steps_per_cycle = static_cast<int>(o.integer("steps_per_cycle", Range::closed(10, 1e6), b.steps_per_cycle));
+  b.velocity_iterations = static_cast<int>(o.integer("velocity_iterations", Range::closed(1, 1000), b.velocity_iterations));
+  b.position_iterations = static_cast<int>(o.integer("position_iterations", Range::closed(0, 1000), b.position_iterations));
+  b.restitution_threshold = o.number("restitution_threshold", kNonNeg);
+  b.length_unit = o.number("length_unit", Range::closed(1e-6, 1), b.length_unit);
+  b.static_dt = o.number("static_dt", Range::open_closed(0, 1), b.static_dt);
+  b.wall_thickness_over_d = o.number("wall_thickness_over_d", Range::closed(1, 1000), b.wall_thickness_over_d);
+  o.finish();
+}
+
+}  // namespace
+
+Scene parse_scene(const json& spec) {
+  Scene s;
+  s.source = spec;
+  s.leaves = json_leaves(spec);
+  JsonObject root(spec, "");
+  s.description = root.string("description", {}, "");
+  s.seed = static_cast<std::uint64_t>(root.integer("seed", Range::closed(0, 9.007e15), 1));
+  s.backend = root.string("backend", {"native", "box2d"}, "native");
+  s.gravity = root.number("gravity", Range::closed(0, 1e4), s.gravity);
+  s.contact_model = root.string("contact_model", {}, s.contact_model);
+  find_contact_model(s.contact_model, "/contact_model");
+
+  auto particles = root.object("particles");
+  if (!particles) throw SpecError("/particles", "required");
+  parse_particles(*particles, s);
+  const double d = s.particles.d_mean();
+  const double depth_over_d = s.particles.bed_depth_over_d;
+
+  if (auto c = root.object("container")) parse_container(*c, s, d);
+  else s.container.present = false;
+  if (auto v = root.object("vibration")) parse_vibration(*v, s, d);
+  auto m = root.object("materials");
+  if (!m) throw SpecError("/materials", "required");
+  parse_materials(*m, s);
+  if (auto t = root.object("time_step")) parse_time_step(*t, s);
+  else s.time_step.fraction_of_contact = 0.1;  // the paper's dt = t_c / 10
+  if (auto r = root.object("run")) parse_run(*r, s);
+  if (const json* obs = root.raw("observables")) {
+    if (!obs->is_array()) throw SpecError("/observables", "expected an array of names");
+    for (std::size_t i = 0; i < obs->size(); ++i) {
+      JsonObject holder(json{{"name", (*obs)[i]}}, "/observables");
+      auto name = holder.string("name", kObservables);
+      (void)name;
+      s.observables.push_back((*obs)[i].get<std::string>());
+    }
+  }
+  if (auto out = root.object("outputs")) {
+    s.outputs.frames_every_cycles = static_cast<int>(out->integer("frames_every_cycles", Range::closed(0, 1e6), 0));
+    out->finish();
+  }
+  if (auto n = root.object("native")) parse_native(*n, s);
+  if (auto b = root.object("box2d")) parse_box2d(*b, s);
+  root.finish();
+
+  // Cross-field checks: geometry and run length.
+  if (depth_over_d > 0) {
+    if (!s.container.present) throw SpecError("/particles/bed_depth_over_d", "needs a container");
+    // The paper's Table 1 ties N = 1000 to W/d = 50 and H/d = 20: N = (H/d)(W/d).
+    s.particles.count = static_cast<int>(std::lround(depth_over_d * s.container.width / d));
+    if (s.particles.count < 1) throw SpecError("/particles/bed_depth_over_d", "gives no particles");
+  }
+  if (s.container.present && s.particles.list.empty()) {
+    // Generated packing: particles on a loose square lattice of pitch 1.05 d_max must fit below
+    // the wall top (they fall and settle from there).
+    int cols = static_cast<int>(std::floor(s.container.width / (1.05 * s.particles.d_max)));
+    if (cols < 1) throw SpecError("/container/width", "too narrow for one particle column");
+    if (!s.container.floor)
+      throw SpecError("/container/walls", "a generated packing needs a floor (give an explicit particle list)");
+  }
+  if (!s.container.present && s.particles.list.empty())
+    throw SpecError("/particles", "a scene without a container needs an explicit particle list");
+  if (s.vibration.active() && s.run.measure_cycles + s.run.warmup_cycles == 0 && s.run.duration <= 0)
+    throw SpecError("/run/measure_cycles", "a vibrated scene needs warmup_cycles + measure_cycles >= 1");
+  if (!s.vibration.active() && s.run.duration <= 0 && s.container.present && !s.run.settle_enabled)
+    throw SpecError("/run/duration", "a static scene without settling needs duration > 0 (s)");
+  if (!s.vibration.active() && s.run.duration <= 0 && !s.container.present)
+    throw SpecError("/run/duration", "required for a scene without vibration (s, > 0)");
+  if (s.container.present) {
+    for (std::size_t i = 0; i < s.particles.list.size(); ++i) {
+      const auto& p = s.particles.list[i];
+      std::string path = "/particles/list/" + std::to_string(i);
+      if ((s.container.left && p.x - p.d / 2 < 0) || (s.container.right && p.x + p.d / 2 > s.container.width))
+        throw SpecError(path + "/x", "particle outside the container (x must be in [d/2, W - d/2])");
+      if (s.container.floor && p.y - p.d / 2 < 0) throw SpecError(path + "/y", "particle below the floor (y must be >= d/2)");
+    }
+  }
+  return s;
+}
+
+}  // namespace shaker

@@ -1,0 +1,26 @@
+#pragma once
+// Strict parsing of a scene spec (JSON, SI units) into a Scene. Unknown keys, wrong types,
+// out-of-range values and impossible geometry throw SpecError naming the JSON path.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/scene.h"
+
+namespace shaker {
+
+/// Reads a file as JSON; malformed JSON is a SpecError with the line and column.
+nlohmann::json load_json_file(const std::string& path);
+
+/// Applies "a.b.c=value" (value parsed as JSON, else taken as a string) to `spec`.
+void apply_override(nlohmann::json& spec, const std::string& assignment);
+
+/// Parses and validates one scene (no sweep keys).
+Scene parse_scene(const nlohmann::json& spec);
+
+/// JSON pointers of every leaf (number, string, bool, null, or an array of scalars) of `j`.
+std::vector<std::string> json_leaves(const nlohmann::json& j);
+
+}  // namespace shaker

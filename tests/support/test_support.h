@@ -1,0 +1,37 @@
+#pragma once
+// Shared helpers for the tests: running the shaker executable, temporary directories, small scenes.
+
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace shaker::test {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  ///< stdout and stderr together
+};
+
+/// Runs the built shaker executable with `args` (a shell-quoted string).
+CommandResult run_shaker(const std::string& args);
+
+/// A fresh, empty directory under the system temp dir, removed by the destructor.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+ private:
+  std::filesystem::path path_;
+};
+
+/// Writes `spec` as JSON to `file`.
+void write_json(const std::filesystem::path& file, const nlohmann::json& spec);
+nlohmann::json read_json(const std::filesystem::path& file);
+
+/// The repository's source directory (for experiments/*.json).
+std::filesystem::path source_dir();
+
+}  // namespace shaker::test
