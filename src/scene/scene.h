@@ -97,10 +97,6 @@ struct RunLength {
   double duration = 0;   ///< s; for scenes without vibration (then cycles are unused)
 };
 
-struct OutputSpec {
-  int frames_every_cycles = 0;   ///< 0 = no frame dumps
-};
-
 /// Settings only the native backend has.
 struct NativeSettings {
   bool clamp_normal = false;      ///< no tensile normal force (F_n >= 0)
@@ -131,12 +127,12 @@ struct Scene {
   TimeStepSpec time_step;
   RunLength run;
   std::vector<std::string> observables;
-  OutputSpec outputs;
   double gravity = 9.81;           ///< m/s^2, acting in -y
   std::uint64_t seed = 1;
   std::string backend = "native";
   NativeSettings native;
   Box2DSettings box2d;
+  bool allow_unstable = false;     ///< from the CLI (--allow-unstable), not from JSON
 
   nlohmann::json source;           ///< the spec as written (after --set overrides)
   std::vector<std::string> leaves; ///< JSON pointers of every leaf in `source`

@@ -49,10 +49,23 @@ void apply_override(json& spec, const std::string& assignment) {
   std::string part;
   std::vector<std::string> parts;
   while (std::getline(ps, part, '.')) parts.push_back(part);
+  // Keys that say the same thing in other units: setting one replaces the others, so that a sweep
+  // over gamma works on a spec written with amplitude_over_d.
+  static const std::vector<std::vector<std::string>> synonyms = {
+      {"amplitude", "amplitude_over_d", "gamma"}, {"width", "width_over_d"},
+      {"count", "bed_depth_over_d"},             {"wall_height", "wall_height_over_d"},
+      {"dt", "fraction_of_contact_time"},        {"nu_n", "restitution"}};
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (!node->is_object()) throw SpecError("--set " + path, "\"" + parts[i] + "\" is inside a non-object");
-    if (i + 1 == parts.size()) (*node)[parts[i]] = v;
-    else node = &(*node)[parts[i]];
+    if (i + 1 == parts.size()) {
+      for (const auto& group : synonyms)
+        if (std::find(group.begin(), group.end(), parts[i]) != group.end())
+          for (const auto& other : group)
+            if (other != parts[i]) node->erase(other);
+      (*node)[parts[i]] = v;
+    } else {
+      node = &(*node)[parts[i]];
+    }
   }
 }
 
@@ -293,15 +306,19 @@ Scene parse_scene(const json& spec) {
   if (const json* obs = root.raw("observables")) {
     if (!obs->is_array()) throw SpecError("/observables", "expected an array of names");
     for (std::size_t i = 0; i < obs->size(); ++i) {
-      JsonObject holder(json{{"name", (*obs)[i]}}, "/observables");
-      auto name = holder.string("name", kObservables);
-      (void)name;
-      s.observables.push_back((*obs)[i].get<std::string>());
+      const json& o = (*obs)[i];
+      std::string path = "/observables/" + std::to_string(i);
+      if (!o.is_string()) throw SpecError(path, "expected an observable name, got " + json_type_name(o));
+      std::string name = o.get<std::string>();
+      if (std::find(kObservables.begin(), kObservables.end(), name) == kObservables.end()) {
+        std::string hint = did_you_mean(name, kObservables);
+        std::string all;
+        for (const auto& k : kObservables) all += (all.empty() ? "" : ", ") + k;
+        throw SpecError(path, "unknown observable \"" + name + "\"" + (hint.empty() ? "" : "; did you mean \"" + hint + "\"?") +
+                                  " (allowed: " + all + ")");
+      }
+      s.observables.push_back(name);
     }
-  }
-  if (auto out = root.object("outputs")) {
-    s.outputs.frames_every_cycles = static_cast<int>(out->integer("frames_every_cycles", Range::closed(0, 1e6), 0));
-    out->finish();
   }
   if (auto n = root.object("native")) parse_native(*n, s);
   if (auto b = root.object("box2d")) parse_box2d(*b, s);

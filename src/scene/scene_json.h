@@ -24,3 +24,8 @@ Scene parse_scene(const nlohmann::json& spec);
 std::vector<std::string> json_leaves(const nlohmann::json& j);
 
 }  // namespace shaker
+
+namespace shaker {
+/// The resolved scene with every default filled in (SI), as `validate` prints it.
+nlohmann::json scene_to_json(const Scene& scene);
+}  // namespace shaker

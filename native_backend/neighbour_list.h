@@ -1,0 +1,44 @@
+#pragma once
+// Half Verlet neighbour list in CSR form, built from a cell grid, with the per-pair tangential
+// history carried across rebuilds. Pairs (i, j) with i < j whose gap is below the skin are listed;
+// the list is rebuilt when any particle has moved more than half the skin since the last build,
+// so no contact can be missed in between (two particles close by at most skin in that time).
+
+#include <cstdint>
+#include <vector>
+
+namespace shaker::native {
+
+class NeighbourList {
+ public:
+  /// skin: extra gap (m) kept in the list; keep_history: store one double per pair.
+  NeighbourList(double skin, bool keep_history) : skin_(skin), keep_history_(keep_history) {}
+
+  /// Rebuilds from positions and radii, carrying the history of pairs that stay listed.
+  void build(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r);
+  /// True when some particle moved more than skin/2 since the last build.
+  bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const;
+
+  std::size_t pair_count() const { return j_.size(); }
+  const std::vector<std::int32_t>& row_start() const { return start_; }  ///< size N+1
+  const std::vector<std::int32_t>& partner() const { return j_; }
+  std::vector<double>& history() { return xi_; }  ///< empty when !keep_history
+  const std::vector<double>& history() const { return xi_; }
+  long rebuilds() const { return rebuilds_; }
+  double skin() const { return skin_; }
+  /// Bytes held (for the memory budget).
+  std::size_t bytes() const;
+
+ private:
+  double skin_;
+  bool keep_history_;
+  std::vector<std::int32_t> start_, j_;
+  std::vector<double> xi_;
+  std::vector<double> x_ref_, y_ref_;
+  // Scratch reused across builds (no allocation in steady state).
+  std::vector<std::int32_t> cell_start_, cell_items_, cell_of_, new_start_, new_j_;
+  std::vector<double> new_xi_;
+  long rebuilds_ = 0;
+};
+
+}  // namespace shaker::native

@@ -1,0 +1,20 @@
+#pragma once
+// Hot particle state of the native backend: structure of arrays, double precision, SI.
+// Index = spawn order (never re-sorted, so observers and both backends agree on particle ids).
+
+#include <vector>
+
+namespace shaker::native {
+
+struct ParticleArrays {
+  std::vector<double> x, y, vx, vy, w;   ///< position (m), velocity (m/s), angular velocity (rad/s)
+  std::vector<double> fx, fy, tq;        ///< force (N) and torque (N m) of the current step
+  std::vector<double> r, inv_m, inv_I;   ///< radius (m), 1/mass, 1/moment of inertia
+  std::vector<double> m;                 ///< mass (kg), for reporting
+  std::size_t size() const { return x.size(); }
+  void resize(std::size_t n) {
+    for (auto* v : {&x, &y, &vx, &vy, &w, &fx, &fy, &tq, &r, &inv_m, &inv_I, &m}) v->assign(n, 0.0);
+  }
+};
+
+}  // namespace shaker::native

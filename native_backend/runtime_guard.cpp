@@ -1,0 +1,70 @@
+#include "native_backend/runtime_guard.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace shaker::native {
+
+double kinetic_energy(const ParticleArrays& p) {
+  double ke = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ke += 0.5 * p.m[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+    if (p.inv_I[i] > 0) ke += 0.5 * p.w[i] * p.w[i] / p.inv_I[i];
+  }
+  return ke;
+}
+
+std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
+                                             const GuardLimits& lim, long step) {
+  auto fail = [&](std::string kind, int i, double value, std::string msg) {
+    NumericalFailure f;
+    f.kind = std::move(kind), f.step = step, f.particle = i, f.value = value, f.message = std::move(msg);
+    return f;
+  };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.vx[i]) || !std::isfinite(p.vy[i]) ||
+        !std::isfinite(p.w[i]))
+      return fail("nan", static_cast<int>(i), NAN, "non-finite position or velocity");
+  }
+  // Overlaps: particle pairs from the list (complete within the skin) and the walls.
+  double worst = 0;
+  int worst_i = -1;
+  const auto& start = nl.row_start();
+  const auto& partner = nl.partner();
+  for (std::size_t i = 0; i + 1 < start.size(); ++i)
+    for (std::int32_t k = start[i]; k < start[i + 1]; ++k) {
+      std::int32_t j = partner[k];
+      double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+      double delta = p.r[i] + p.r[j] - std::sqrt(dx * dx + dy * dy);
+      double frac = delta / (2 * std::min(p.r[i], p.r[j]));
+      if (frac > worst) worst = frac, worst_i = static_cast<int>(i);
+    }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double d = 2 * p.r[i];
+    if (g.floor) {
+      double frac = (p.r[i] - (p.y[i] - g.y_floor)) / d;
+      if (frac > worst) worst = frac, worst_i = static_cast<int>(i);
+    }
+    if (p.y[i] <= g.top) {
+      if (g.left && (p.r[i] - p.x[i]) / d > worst) worst = (p.r[i] - p.x[i]) / d, worst_i = static_cast<int>(i);
+      if (g.right && (p.r[i] - (g.width - p.x[i])) / d > worst)
+        worst = (p.r[i] - (g.width - p.x[i])) / d, worst_i = static_cast<int>(i);
+    }
+  }
+  if (worst > lim.max_overlap_fraction) {
+    std::ostringstream m;
+    m << "overlap " << worst << " of the particle diameter exceeds native.max_overlap_fraction = "
+      << lim.max_overlap_fraction << " (time step too large for the stiffness or impact speed?)";
+    return fail("overlap", worst_i, worst, m.str());
+  }
+  double ke = kinetic_energy(p);
+  if (lim.energy_scale > 0 && ke > lim.ke_factor * lim.energy_scale) {
+    std::ostringstream m;
+    m << "kinetic energy " << ke << " J exceeds " << lim.ke_factor << " x the energy scale " << lim.energy_scale
+      << " J (1/2 M (a omega)^2 + M g L + initial KE)";
+    return fail("energy", -1, ke / lim.energy_scale, m.str());
+  }
+  return std::nullopt;
+}
+
+}  // namespace shaker::native

@@ -1,0 +1,74 @@
+#include "app/cli.h"
+
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/backend_table.h"
+#include "app/commands.h"
+#include "util/spec_error.h"
+
+namespace shaker {
+
+int cli_main(int argc, char** argv) {
+  CLI::App app{"shaker: simulate and compare vibrated granular beds (native soft-sphere DEM and Box2D)"};
+  app.set_version_flag("--version", std::string("shaker ") + SHAKER_VERSION + " (" + SHAKER_GIT_DESCRIBE + ")");
+  app.require_subcommand(1);
+  app.footer("Exit status: 0 ok, 1 internal error, 2 bad input, 3 numerical failure detected.");
+
+  std::vector<std::string> backend_names;
+  for (const auto& b : backend_table()) backend_names.push_back(b.name);
+
+  RunArgs run;
+  auto* run_cmd = app.add_subcommand("run", "Run a scene or an experiment sweep and write result.json per point");
+  run_cmd->add_option("spec", run.spec, "Spec file (JSON, SI units)")->required();
+  run_cmd->add_option("--backend", run.backend, "Backend, overriding the spec's (the backend switch)")
+      ->check(CLI::IsMember(backend_names));
+  run_cmd->add_option("--out", run.out, "Output directory")->capture_default_str();
+  run_cmd->add_option("--set", run.sets, "Override a spec field: json.path=value (repeatable)");
+  run_cmd->add_option("--seed", run.seed, "Seed, overriding the spec's");
+  run_cmd->add_option("--threads", run.threads, "Threads per run (native backend)")->check(CLI::Range(1, 256));
+  run_cmd->add_option("--jobs", run.jobs, "Sweep points run in parallel (default: all cores)")->check(CLI::Range(1, 256));
+  run_cmd->add_option("--shard", run.shard, "Run shard K/N of the sweep's points (K in 0..N-1)");
+  run_cmd->add_flag("--dry-run", run.dry_run, "List the sweep's points and exit");
+  run_cmd->add_flag("--quiet", run.quiet, "No progress on stderr");
+  run_cmd->add_flag("--allow-unstable", run.allow_unstable, "Run a time step above the stable bound");
+
+  ValidateArgs val;
+  auto* val_cmd = app.add_subcommand("validate", "Check a spec and print it resolved (defaults and derived values)");
+  val_cmd->add_option("spec", val.spec, "Spec file")->required();
+  val_cmd->add_option("--set", val.sets, "Override a spec field: json.path=value (repeatable)");
+  val_cmd->add_option("--backend", val.backend, "Resolve for this backend only")->check(CLI::IsMember(backend_names));
+
+  BenchArgs bench;
+  auto* bench_cmd = app.add_subcommand("bench", "Time the shaking bed: ns per particle-step");
+  bench_cmd->add_option("spec", bench.spec, "Spec (default experiments/baseline.json)");
+  bench_cmd->add_option("--backend", bench.backend, "Backend")->check(CLI::IsMember(backend_names));
+  bench_cmd->add_option("--cycles", bench.cycles, "Measured cycles per repeat")->check(CLI::Range(1, 100000));
+  bench_cmd->add_option("--repeat", bench.repeat, "Repeats")->check(CLI::Range(1, 1000));
+  bench_cmd->add_option("--threads", bench.threads, "Threads")->check(CLI::Range(1, 256));
+  bench_cmd->add_option("--set", bench.sets, "Override a spec field: json.path=value (repeatable)");
+  bench_cmd->add_flag("--json", bench.json, "Print the figures as JSON");
+
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    if (*run_cmd) return command_run(run);
+    if (*val_cmd) return command_validate(val);
+    if (*bench_cmd) return command_bench(bench);
+  } catch (const SpecError& e) {
+    std::cerr << "shaker: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "shaker: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return kExitInternal;
+}
+
+}  // namespace shaker

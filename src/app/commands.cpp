@@ -1,0 +1,146 @@
+#include "app/commands.h"
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "app/backend_table.h"
+#include "app/cli.h"
+#include "app/run_summary.h"
+#include "native_backend/native_backend.h"
+#include "run/run.h"
+#include "run/sweep.h"
+#include "scene/scene_json.h"
+#include "util/spec_error.h"
+
+namespace shaker {
+
+namespace {
+
+nlohmann::json load_spec(const std::string& file, const std::vector<std::string>& sets) {
+  nlohmann::json spec = load_json_file(file);
+  for (const auto& s : sets) apply_override(spec, s);
+  return spec;
+}
+
+/// Parses a point and checks everything that can be checked before running (the native time-step bound).
+Scene prepare_scene(const SweepPoint& p, bool multi, bool allow_unstable) {
+  try {
+    Scene s = parse_scene(p.spec);
+    s.allow_unstable = allow_unstable;
+    if (s.backend == "native") check_native_time_step(s);
+    return s;
+  } catch (const SpecError& e) {
+    if (!multi) throw;
+    throw SpecError("point " + p.id + " " + e.path(), std::string(e.what()).substr(e.path().size() + 2));
+  }
+}
+
+bool finished(const std::filesystem::path& dir, const nlohmann::json& spec) {
+  auto file = dir / "result.json";
+  if (!std::filesystem::exists(file)) return false;
+  try {
+    nlohmann::json r = load_json_file(file.string());
+    return r.contains("spec") && r["spec"]["source"] == spec && r.value("status", "") != "";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+int command_run(const RunArgs& a) {
+  nlohmann::json spec = load_spec(a.spec, a.sets);
+  if (a.seed) {
+    spec.erase("seeds");
+    spec["seed"] = *a.seed;
+  }
+  const bool sweep = is_sweep(spec);
+  std::vector<SweepPoint> points = expand_sweep(spec, a.backend);
+  if (points.empty()) throw SpecError("--backend", "no point of the sweep uses backend \"" + a.backend + "\"");
+  if (!a.shard.empty()) {
+    int k = -1, n = 0;
+    if (std::sscanf(a.shard.c_str(), "%d/%d", &k, &n) != 2 || n < 1 || k < 0 || k >= n)
+      throw SpecError("--shard", "expected K/N with 0 <= K < N, got \"" + a.shard + "\"");
+    std::vector<SweepPoint> mine;
+    for (auto& p : points)
+      if (p.index % n == k) mine.push_back(p);
+    points.swap(mine);
+  }
+  // Validate every point before running any: bad input writes nothing.
+  std::vector<Scene> scenes;
+  for (const auto& p : points) scenes.push_back(prepare_scene(p, sweep, a.allow_unstable));
+  if (a.dry_run) {
+    for (const auto& p : points) std::cout << p.id << "\t" << p.values.dump() << "\n";
+    std::cout << points.size() << " point(s)\n";
+    return kExitOk;
+  }
+
+  const std::filesystem::path out = a.out;
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> worst{kExitOk};
+  std::mutex print;
+  int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  if (!sweep) jobs = 1;
+  jobs = std::min<int>(jobs, static_cast<int>(points.size()));
+  std::exception_ptr error;
+  auto worker = [&]() {
+    for (std::size_t i; (i = next++) < points.size();) {
+      const SweepPoint& p = points[i];
+      RunOptions opt;
+      opt.threads = a.threads;
+      opt.quiet = a.quiet || jobs > 1;
+      opt.out_dir = sweep ? out / p.id : out;
+      opt.label = p.id;
+      if (sweep && finished(opt.out_dir, p.spec)) {
+        std::lock_guard<std::mutex> lock(print);
+        if (!a.quiet) std::cerr << "skip " << p.id << " (finished)\n";
+        continue;
+      }
+      try {
+        RunOutcome r = run_scene(scenes[i], find_backend(scenes[i].backend, "/backend"), opt);
+        std::lock_guard<std::mutex> lock(print);
+        std::cout << summarize_result(sweep ? p.id : opt.out_dir.string(), r.result) << std::flush;
+        if (r.exit_code > worst) worst = r.exit_code;
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(print);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return worst;
+}
+
+int command_validate(const ValidateArgs& a) {
+  nlohmann::json spec = load_spec(a.spec, a.sets);
+  const bool sweep = is_sweep(spec);
+  std::vector<SweepPoint> points = expand_sweep(spec, a.backend);
+  nlohmann::json out;
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& p : points) {
+    Scene s = prepare_scene(p, sweep, false);
+    nlohmann::json r;
+    r["id"] = p.id;
+    r["values"] = p.values;
+    r["scene"] = scene_to_json(s);
+    for (const auto& b : backend_table()) {
+      if (!a.backend.empty() && b.name != a.backend) continue;
+      r["backends"][b.name] = b.describe(s);
+      r["backends"][b.name]["ignored_fields"] = b.ignored_fields(s);
+    }
+    list.push_back(r);
+  }
+  out = sweep ? nlohmann::json{{"points", list}} : list[0];
+  std::cout << out.dump(2) << "\n";
+  return kExitOk;
+}
+
+}  // namespace shaker

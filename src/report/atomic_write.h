@@ -1,0 +1,12 @@
+#pragma once
+// Outputs are written atomically: to a temporary file in the same directory, then renamed, so a
+// reader never sees a partial file and an interrupted run leaves no file that looks complete.
+
+#include <filesystem>
+#include <string>
+
+namespace shaker {
+
+void write_file_atomic(const std::filesystem::path& file, const std::string& content);
+
+}  // namespace shaker

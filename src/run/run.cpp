@@ -1,0 +1,258 @@
+#include "run/run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <thread>
+
+#include "contact/contact_law.h"
+#include "observe/observer.h"
+#include "report/atomic_write.h"
+#include "run/progress.h"
+
+namespace shaker {
+
+double settled_surface_height(const ParticleState& s, double floor_y, double width, double d_mean) {
+  const double bin = 2 * d_mean;
+  const int nb = std::max(1, static_cast<int>(width / bin));
+  std::vector<double> top(static_cast<std::size_t>(nb), -INFINITY);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    int b = std::clamp(static_cast<int>(s.x[i] / width * nb), 0, nb - 1);
+    top[static_cast<std::size_t>(b)] = std::max(top[static_cast<std::size_t>(b)], s.y[i] + 0.5 * s.d[i] - floor_y);
+  }
+  std::vector<double> v;
+  for (double t : top)
+    if (std::isfinite(t)) v.push_back(t);
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+nlohmann::json host_info() {
+  nlohmann::json h;
+  std::ifstream cpu("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpu, line))
+    if (line.rfind("model name", 0) == 0) {
+      h["cpu"] = line.substr(line.find(':') + 2);
+      break;
+    }
+  double load[3] = {0, 0, 0};
+  if (getloadavg(load, 3) == 3) h["load_average"] = {load[0], load[1], load[2]};
+  h["cores"] = std::thread::hardware_concurrency();
+  return h;
+}
+
+namespace {
+
+double kinetic_energy(const ParticleState& s) {
+  double ke = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) ke += 0.5 * s.m[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
+  return ke;
+}
+
+/// Frame schedule of one observer: the steps (0-based within the cycle) at which it wants a frame.
+std::vector<long> frame_steps(int per_cycle, long spc) {
+  std::vector<long> v;
+  for (int j = 0; j < per_cycle; ++j) v.push_back(static_cast<long>(std::floor(static_cast<double>(j) * spc / per_cycle)));
+  return v;
+}
+
+}  // namespace
+
+RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOptions& opt) {
+  auto wall_start = std::chrono::steady_clock::now();
+  nlohmann::json host = host_info();
+  std::unique_ptr<Backend> backend = entry.create(scene, opt.threads);  // may throw SpecError
+  // Nothing is written before the backend accepted the scene; a stale record is removed so that an
+  // interrupted rerun cannot leave an old result.json looking current.
+  std::filesystem::create_directories(opt.out_dir);
+  std::filesystem::remove(opt.out_dir / "result.json");
+
+  auto observers = make_observers(scene);
+  const bool want_loads = std::any_of(observers.begin(), observers.end(), [](auto& o) { return o->needs_wall_loads(); });
+  const double dt = backend->dt();
+  const bool vibrated = scene.vibration.active();
+  const double period = vibrated ? 1.0 / scene.vibration.frequency : 0;
+  const long spc = vibrated ? std::lround(period / dt) : 0;
+  const double d = scene.particles.d_mean();
+
+  ParticleState state;
+  backend->read_state(state);
+  double bed_mass = 0;
+  for (double m : state.m) bed_mass += m;
+  const int n = static_cast<int>(state.size());
+  const double mgd = bed_mass / std::max(1, n) * scene.gravity * d;
+
+  // Plan the step budget for progress: settling is bounded by max_time.
+  const bool settle = scene.container.present && scene.run.settle_enabled;
+  const long settle_max = settle ? std::lround(scene.run.settle.max_time / dt) : 0;
+  const long warm = vibrated ? scene.run.warmup_cycles * spc : 0;
+  const long measure = vibrated ? scene.run.measure_cycles * spc : std::lround(scene.run.duration / dt);
+  Progress progress(opt.label.empty() ? "run" : opt.label, settle_max + warm + measure, opt.quiet);
+
+  std::string status = "ok";
+  nlohmann::json settle_info;
+  auto failed = [&]() { return backend->failure() != nullptr; };
+
+  // 1. Settling in a still container.
+  long settle_steps = 0;
+  bool settled = !settle;
+  if (settle) {
+    const long check = std::max(1L, std::lround(scene.run.settle.check_interval / dt));
+    const long min_steps = std::lround(scene.run.settle.min_time / dt);
+    double ke_pp = 0;
+    while (settle_steps < settle_max && !failed()) {
+      backend->step();
+      ++settle_steps;
+      if (settle_steps % check == 0) {
+        backend->read_state(state);
+        ke_pp = kinetic_energy(state) / std::max(1, n);
+        progress.update(settle_steps);
+        if (settle_steps >= min_steps && ke_pp < scene.run.settle.ke_per_particle_over_mgd * mgd) {
+          settled = true;
+          break;
+        }
+      }
+    }
+    settle_info = {{"time_s", settle_steps * dt},
+                   {"settled", settled},
+                   {"ke_per_particle_over_mgd", mgd > 0 ? ke_pp / mgd : 0},
+                   {"criterion", scene.run.settle.ke_per_particle_over_mgd}};
+    if (!settled && !failed()) status = "unsettled";
+  }
+  backend->read_state(state);
+  const ContainerState c0 = backend->container();
+  const double settled_height = scene.container.present ? settled_surface_height(state, c0.y, scene.container.width, d) : 0;
+
+  // 2. Warm-up cycles.
+  long done = settle_max;
+  if (vibrated && !failed()) {
+    backend->start_vibration();
+    for (long s = 0; s < warm && !failed(); ++s) {
+      backend->step();
+      if ((s & 1023) == 0) progress.update(done + s);
+    }
+  }
+  done += warm;
+
+  // 3. Measurement with observers.
+  RunContext ctx;
+  ctx.scene = &scene;
+  ctx.dt = dt;
+  ctx.steps_per_cycle = spc;
+  ctx.period = period;
+  ctx.omega = vibrated ? 2 * std::numbers::pi * scene.vibration.frequency : 0;
+  ctx.amplitude = scene.vibration.amplitude;
+  ctx.particles = n;
+  ctx.d_mean = d;
+  ctx.width = scene.container.present ? scene.container.width : 0;
+  ctx.bed_mass = bed_mass;
+  ctx.gravity = scene.gravity;
+  ctx.mu_pw = resolve_contact(scene).pw.mu;
+  ctx.settled_height = settled_height;
+  ctx.measure_cycles = vibrated ? scene.run.measure_cycles : 0;
+  for (auto& o : observers) o->begin(ctx);
+  backend->record_wall_loads(want_loads);
+
+  std::vector<std::vector<long>> schedules;
+  for (auto& o : observers) schedules.push_back(frame_steps(o->frames_per_cycle(), spc));
+  auto deliver_frames = [&](long cycle, long step_in_cycle, bool final_frame) {
+    bool read = false;
+    for (std::size_t k = 0; k < observers.size(); ++k) {
+      const auto& sch = schedules[k];
+      bool wants = final_frame ? !sch.empty() : std::binary_search(sch.begin(), sch.end(), step_in_cycle);
+      if (!wants) continue;
+      if (!read) backend->read_state(state), read = true;
+      Frame f;
+      f.cycle = cycle;
+      f.step_in_cycle = step_in_cycle;
+      f.t = backend->time();
+      f.phase = spc > 0 ? 2 * std::numbers::pi * static_cast<double>(step_in_cycle) / static_cast<double>(spc) : 0;
+      f.container = backend->container();
+      f.state = &state;
+      observers[k]->on_frame(f);
+    }
+  };
+
+  if (vibrated) {
+    const long cycles = scene.run.measure_cycles;
+    for (long c = 0; c < cycles && !failed(); ++c) {
+      for (long k = 0; k < spc && !failed(); ++k) {
+        deliver_frames(c, k, false);
+        backend->step();
+        StepSample smp;
+        smp.cycle = c;
+        smp.step_in_cycle = k + 1;
+        smp.t = backend->time();
+        smp.phase = 2 * std::numbers::pi * static_cast<double>(k + 1) / static_cast<double>(spc);
+        if (smp.phase >= 2 * std::numbers::pi) smp.phase -= 2 * std::numbers::pi;
+        smp.container = backend->container();
+        smp.loads = want_loads ? &backend->wall_loads() : nullptr;
+        for (auto& o : observers) o->on_step(smp);
+      }
+      progress.update(done + (c + 1) * spc);
+    }
+    if (!failed()) deliver_frames(cycles, 0, true);
+  } else {
+    for (long s = 0; s < measure && !failed(); ++s) {
+      backend->step();
+      if ((s & 1023) == 0) progress.update(done + s);
+    }
+  }
+  progress.finish();
+
+  // 4. The record.
+  nlohmann::json obs = nlohmann::json::object();
+  for (auto& o : observers) {
+    obs[o->name()] = o->finish();
+    if (o->status() != "ok" && status == "ok") status = o->status();
+    for (const auto& [file, text] : o->files()) write_file_atomic(opt.out_dir / file, text);
+  }
+  RunOutcome out;
+  if (const NumericalFailure* f = backend->failure()) {
+    status = "unstable";
+    out.exit_code = 3;
+    out.result["failure"] = f->to_json();
+  }
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  backend->read_state(state);
+  nlohmann::json& r = out.result;
+  r["schema_version"] = 1;
+  r["status"] = status;
+  r["backend"] = entry.name;
+  r["contact_model"] = backend->active().value("contact_model", scene.contact_model);
+  r["spec"] = {{"source", scene.source}, {"resolved", entry.describe(scene)}};
+  r["ignored_fields"] = entry.ignored_fields(scene);
+  r["active"] = backend->active();
+  nlohmann::json names = nlohmann::json::array();
+  for (auto& o : observers) names.push_back(o->name());
+  r["active"]["observers"] = names;
+  r["seed"] = scene.seed;
+  r["threads"] = opt.threads;
+  r["version"] = SHAKER_GIT_DESCRIBE;
+  r["build"] = SHAKER_BUILD_FLAGS;
+  r["host"] = host;
+  r["wall_time_s"] = wall;
+  r["steps"] = backend->steps_taken();
+  r["particles"] = n;
+  r["ns_per_particle_step"] = backend->steps_taken() > 0 && n > 0 ? wall * 1e9 / (static_cast<double>(backend->steps_taken()) * n) : 0;
+  r["dt_s"] = dt;
+  r["steps_per_cycle"] = spc;
+  r["settle"] = settle_info;
+  r["settled_height_m"] = settled_height;
+  r["settled_height_over_d"] = settled_height / d;
+  r["bed_mass_kg"] = bed_mass;
+  r["observables"] = obs;
+  if (n <= 64) {
+    r["final_state"] = {{"t", backend->time()}, {"x", state.x}, {"y", state.y}, {"vx", state.vx},
+                        {"vy", state.vy},       {"omega", state.omega}};
+  }
+  out.status = status;
+  write_file_atomic(opt.out_dir / "result.json", r.dump(1));
+  return out;
+}
+
+}  // namespace shaker

@@ -1,0 +1,128 @@
+#include "run/sweep.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "scene/scene_json.h"
+#include "util/spec_error.h"
+
+namespace shaker {
+
+using nlohmann::json;
+
+bool is_sweep(const json& spec) {
+  return spec.is_object() && (spec.contains("sweep") || spec.contains("backends") || spec.contains("contact_models") ||
+                              spec.contains("seeds"));
+}
+
+namespace {
+
+struct Axis {
+  std::string key;   ///< dotted spec path ("" for backend/contact model/seed axes)
+  std::string short_name;
+  std::vector<json> values;
+};
+
+std::vector<json> axis_values(const json& v, const std::string& path) {
+  if (v.is_array()) {
+    if (v.empty()) throw SpecError(path, "an axis needs at least one value");
+    return std::vector<json>(v.begin(), v.end());
+  }
+  if (v.is_object()) {
+    for (const char* k : {"from", "to", "step"})
+      if (!v.contains(k) || !v[k].is_number()) throw SpecError(path + "/" + k, "required (number) in a range axis");
+    for (auto it = v.begin(); it != v.end(); ++it)
+      if (it.key() != "from" && it.key() != "to" && it.key() != "step")
+        throw SpecError(path + "/" + it.key(), "unknown key (allowed: from, to, step)");
+    double a = v["from"], b = v["to"], s = v["step"];
+    if (!(s > 0) || b < a) throw SpecError(path + "/step", "must be > 0 with to >= from");
+    std::vector<json> out;
+    long n = static_cast<long>(std::floor((b - a) / s + 1e-9));
+    if (n > 10000) throw SpecError(path, "more than 10000 values");
+    for (long i = 0; i <= n; ++i) out.push_back(a + static_cast<double>(i) * s);
+    return out;
+  }
+  throw SpecError(path, "expected a list of values or {from, to, step}");
+}
+
+std::string value_text(const json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number()) {
+    std::ostringstream s;
+    s << v.get<double>();
+    return s.str();
+  }
+  return v.dump();
+}
+
+}  // namespace
+
+std::vector<SweepPoint> expand_sweep(const json& spec, const std::string& backend_filter) {
+  json base = spec;
+  std::vector<Axis> axes;
+  if (spec.contains("sweep")) {
+    const json& sw = spec["sweep"];
+    if (!sw.is_object()) throw SpecError("/sweep", "expected an object of axis -> values");
+    for (auto it = sw.begin(); it != sw.end(); ++it) {
+      Axis a;
+      a.key = it.key();
+      a.short_name = a.key.substr(a.key.rfind('.') + 1);
+      a.values = axis_values(it.value(), "/sweep/" + it.key());
+      axes.push_back(a);
+    }
+    base.erase("sweep");
+  }
+  auto list_axis = [&](const char* key, const char* field) {
+    if (!spec.contains(key)) return;
+    Axis a;
+    a.key = field;
+    a.short_name = field;
+    a.values = axis_values(spec[key], std::string("/") + key);
+    axes.push_back(a);
+    base.erase(key);
+  };
+  list_axis("contact_models", "contact_model");
+  list_axis("backends", "backend");
+  list_axis("seeds", "seed");
+
+  std::vector<SweepPoint> points;
+  std::size_t total = 1;
+  for (const auto& a : axes) total *= a.values.size();
+  if (total > 100000) throw SpecError("/sweep", "more than 100000 points");
+  for (std::size_t idx = 0; idx < total; ++idx) {
+    SweepPoint p;
+    p.spec = base;
+    p.values = json::object();
+    std::size_t rem = idx;
+    std::vector<std::size_t> pick(axes.size());
+    for (std::size_t k = axes.size(); k-- > 0;) {  // last axis varies fastest
+      pick[k] = rem % axes[k].values.size();
+      rem /= axes[k].values.size();
+    }
+    std::ostringstream id;
+    char num[16];
+    std::snprintf(num, sizeof num, "%03zu", idx);
+    id << num;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const json& v = axes[k].values[pick[k]];
+      p.values[axes[k].key] = v;
+      apply_override(p.spec, axes[k].key + "=" + v.dump());
+      id << "_" << (axes[k].key == "seed" ? "s" : axes[k].key == "backend" || axes[k].key == "contact_model"
+                                                        ? ""
+                                                        : axes[k].short_name + "=")
+         << value_text(v);
+    }
+    p.index = static_cast<int>(idx);
+    p.id = id.str();
+    std::string backend = p.spec.value("backend", "native");
+    if (!backend_filter.empty() && backend != backend_filter) {
+      if (spec.contains("backends")) continue;  // select that backend's points
+      p.spec["backend"] = backend_filter;         // override a single-backend spec
+    }
+    points.push_back(std::move(p));
+  }
+  for (std::size_t i = 0; i < points.size(); ++i) points[i].index = static_cast<int>(i);
+  return points;
+}
+
+}  // namespace shaker
