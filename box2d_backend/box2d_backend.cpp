@@ -1,13 +1,210 @@
 #include "box2d_backend/box2d_backend.h"
 
-#include <stdexcept>
+#include <memory>
+#include <optional>
+
+#include <box2d/b2_contact.h>
+#include <box2d/b2_world.h>
+
+#include "box2d_backend/box2d_plan.h"
+#include "box2d_backend/contact_listener.h"
+#include "box2d_backend/container_body.h"
+#include "box2d_backend/failure_check.h"
+#include "box2d_backend/field_usage.h"
+#include "box2d_backend/particle_bodies.h"
+#include "box2d_backend/wall_load_recorder.h"
+#include "scene/container_motion.h"
+#include "scene/packing.h"
 
 namespace shaker {
 
-std::unique_ptr<Backend> create_box2d_backend(const Scene&, int) {
-  throw std::runtime_error("box2d backend: not built yet");
+namespace {
+
+using namespace shaker::box2d;
+using nlohmann::json;
+
+json ignored_fields_json(const Scene& s) {
+  json out = json::object();
+  for (const FieldUse& f : classify_fields(s))
+    if (!f.used) out[f.pointer] = f.reason;
+  return out;
 }
-nlohmann::json describe_box2d(const Scene&) { return {}; }
-std::vector<std::string> box2d_ignored_fields(const Scene&) { return {}; }
+
+json wall_load_definition() {
+  return {{"source", "PostSolve impulses of every particle-container contact, TOI sub-steps included"},
+          {"frame", "n = world-manifold normal (fixture A to B), t = (n.y, -n.x); impulse on B = jn n + jt t"},
+          {"force", "sum of impulses on the particles per wall / dt: mean force of the wall ON the particles, lab axes"},
+          {"contacts", "touching particle-wall contacts of the step (narrow phase at the step's start, TOI updates)"},
+          {"onsets", "BeginContact calls for particle-wall contacts during the step"}};
+}
+
+std::unique_ptr<b2World> make_world(const Box2DPlan& plan) {
+  auto world = std::make_unique<b2World>(b2Vec2(0.0f, static_cast<float>(-plan.units.acceleration(plan.gravity))));
+  // Sleeping off: the tolerances are velocity constants in Box2D units (0.01 mm/s here) and the
+  // moving kinematic container re-wakes every island anyway (shared notes, section 3).
+  world->SetAllowSleeping(false);
+  world->SetWarmStarting(true);
+  // CCD on (Box2D's default): disc-container TOI is cheap and never needed tunnelling fixes otherwise.
+  world->SetContinuousPhysics(true);
+  world->SetSubStepping(false);
+  return world;
+}
+
+class Box2DBackend final : public Backend {
+ public:
+  Box2DBackend(const Scene& s, int threads)
+      : plan_(plan_box2d(s)),
+        motion_(s.vibration),
+        check_(s),
+        world_(make_world(plan_)),
+        container_(*world_, s, plan_),  // the container is created first, then the particles
+        particles_(create_particle_bodies(*world_, s, initial_particles(s), plan_)),
+        threads_requested_(threads),
+        ignored_(ignored_fields_json(s)) {
+    update_listener();
+  }
+
+  std::string name() const override { return "box2d"; }
+  double dt() const override { return plan_.dt; }
+  double time() const override { return static_cast<double>(steps_) * plan_.dt; }
+  long steps_taken() const override { return steps_; }
+  void start_vibration() override { motion_.start(time()); }
+
+  void step() override {
+    if (recording_) recorder_.begin_step();
+    container_.drive_to(motion_.y(static_cast<double>(steps_ + 1) * plan_.dt), plan_.h);
+    world_->Step(plan_.h, plan_.velocity_iterations, plan_.position_iterations);
+    ++steps_;
+    if (recording_ && container_.present()) recorder_.finish_step(*container_.body(), plan_.units, plan_.h, loads_);
+    if (!failure_) check_particles();
+  }
+
+  const NumericalFailure* failure() const override { return failure_ ? &*failure_ : nullptr; }
+
+  void read_state(ParticleState& out) const override {
+    const UnitScale& u = plan_.units;
+    out.resize(particles_.size());
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      const b2Body& b = *particles_.body[i];
+      out.x[i] = u.length_si(b.GetPosition().x);
+      out.y[i] = u.length_si(b.GetPosition().y);
+      out.vx[i] = u.velocity_si(b.GetLinearVelocity().x);
+      out.vy[i] = u.velocity_si(b.GetLinearVelocity().y);
+      out.omega[i] = u.angular_velocity_si(b.GetAngularVelocity());
+      out.d[i] = particles_.d[i];
+      out.m[i] = particles_.m[i];
+    }
+  }
+
+  ContainerState container() const override { return {container_.y(), container_.vy()}; }
+
+  void record_wall_loads(bool on) override {
+    recording_ = on;
+    loads_.clear();
+    update_listener();
+  }
+  const WallLoads& wall_loads() const override { return loads_; }
+
+  json active() const override {
+    json j = plan_.to_json();
+    j["backend"] = "box2d";
+    j["contact_listener"] = {
+        {"registered", listener_.active()},
+        {"material_override", plan_.materials.needs_override()},
+        {"wall_loads", recording_},
+        {"why", listener_.active() ? "registered for the parts marked true"
+                                   : "not needed: fixture mixing gives the pair values and no wall loads are recorded"}};
+    j["wall_loads"] = wall_load_definition();
+    j["wall_loads"]["post_solve_calls"] = recorder_.post_solve_calls();
+    j["wall_loads"]["toi_repeat_calls"] = recorder_.toi_repeat_calls();
+    j["container"]["reported_vy"] = "the velocity the kinematic body moved with over the last step";
+    j["threads"] = {{"requested", threads_requested_}, {"used", 1}, {"why", "Box2D 2.4.1 is single-threaded"}};
+    j["failure_check"] = check_.to_json();
+    j["ignored_fields"] = ignored_;
+    j["steps_taken"] = steps_;
+    return j;
+  }
+
+  long contact_count() const override {
+    long n = 0;
+    for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext())
+      if (c->IsTouching()) ++n;
+    return n;
+  }
+
+ private:
+  void update_listener() {
+    listener_.set_material_override(plan_.materials.needs_override() ? &plan_.materials : nullptr);
+    listener_.set_wall_load_recorder(recording_ ? &recorder_ : nullptr);
+    // A plain b2ContactListener is Box2D's own no-op default: registering it = no listener.
+    world_->SetContactListener(listener_.active() ? static_cast<b2ContactListener*>(&listener_) : &no_listener_);
+  }
+
+  void check_particles() {
+    const UnitScale& u = plan_.units;
+    const double y_c = container_.y();
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      const b2Body& b = *particles_.body[i];
+      const b2Vec2 p = b.GetPosition(), v = b.GetLinearVelocity();
+      auto f = check_.check(steps_, static_cast<int>(i), u.length_si(p.x), u.length_si(p.y), u.velocity_si(v.x),
+                            u.velocity_si(v.y), u.angular_velocity_si(b.GetAngularVelocity()), y_c);
+      if (f) {
+        failure_ = std::move(f);
+        return;
+      }
+    }
+  }
+
+  Box2DPlan plan_;
+  ContainerMotion motion_;
+  FailureCheck check_;
+  std::unique_ptr<b2World> world_;
+  ContainerBody container_;
+  ParticleBodies particles_;
+  ContactListener listener_;
+  b2ContactListener no_listener_;
+  WallLoadRecorder recorder_;
+  bool recording_ = false;
+  WallLoads loads_;
+  std::optional<NumericalFailure> failure_;
+  long steps_ = 0;
+  int threads_requested_ = 1;
+  json ignored_;
+};
+
+}  // namespace
+
+std::unique_ptr<Backend> create_box2d_backend(const Scene& scene, int threads) {
+  return std::make_unique<Box2DBackend>(scene, threads);
+}
+
+json describe_box2d(const Scene& scene) {
+  Box2DPlan plan = plan_box2d(scene);
+  json j = plan.to_json();
+  j["backend"] = "box2d";
+  j["contact_listener"] = {
+      {"material_override", plan.materials.needs_override()},
+      {"registered_at_start", plan.materials.needs_override()},
+      {"wall_loads", "the listener is registered while an observer records wall loads"}};
+  j["wall_loads"] = wall_load_definition();
+  j["threads"] = {{"used", 1}, {"why", "Box2D 2.4.1 is single-threaded"}};
+  j["failure_check"] = FailureCheck(scene).to_json();
+  j["ignored_fields"] = ignored_fields_json(scene);
+  return j;
+}
+
+std::vector<std::string> box2d_ignored_fields(const Scene& scene) {
+  std::vector<std::string> out;
+  for (const FieldUse& f : classify_fields(scene))
+    if (!f.used) out.push_back(f.pointer);
+  return out;
+}
+
+std::vector<std::string> box2d_used_fields(const Scene& scene) {
+  std::vector<std::string> out;
+  for (const FieldUse& f : classify_fields(scene))
+    if (f.used) out.push_back(f.pointer);
+  return out;
+}
 
 }  // namespace shaker

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <numbers>
 #include <thread>
@@ -51,6 +52,20 @@ double kinetic_energy(const ParticleState& s) {
   double ke = 0;
   for (std::size_t i = 0; i < s.size(); ++i) ke += 0.5 * s.m[i] * (s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i]);
   return ke;
+}
+
+/// FNV-1a over the bytes of the final state: equal hashes = bitwise identical runs.
+std::string state_hash(const ParticleState& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.omega})
+    for (double x : *v) {
+      unsigned char b[sizeof x];
+      std::memcpy(b, &x, sizeof x);
+      for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+    }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
 }
 
 /// Frame schedule of one observer: the steps (0-based within the cycle) at which it wants a frame.
@@ -246,6 +261,7 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
   r["settled_height_over_d"] = settled_height / d;
   r["bed_mass_kg"] = bed_mass;
   r["observables"] = obs;
+  r["final_state_hash"] = state_hash(state);
   if (n <= 64) {
     r["final_state"] = {{"t", backend->time()}, {"x", state.x}, {"y", state.y}, {"vx", state.vx},
                         {"vy", state.vy},       {"omega", state.omega}};

@@ -1,0 +1,172 @@
+#include "box2d_backend/box2d_plan.h"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <box2d/b2_common.h>
+
+#include "contact/contact_law.h"
+#include "contact/linear_contact.h"
+
+namespace shaker::box2d {
+
+namespace {
+
+/// The paper's linear law resolved for this scene. Box2D ignores contact_model, so e derived from
+/// (k_n, nu_n) must not depend on it: it is the paper law's mean-pair e, the reference to which every
+/// native model is calibrated (and it avoids the Hertz calibration's cost).
+ResolvedContact reference_law(const Scene& scene) {
+  Scene linear = scene;
+  linear.contact_model = "paper_linear";
+  return resolve_contact(linear);
+}
+
+bool has_wall_fixtures(const ContainerSpec& c) { return c.present && (c.floor || c.left || c.right); }
+
+}  // namespace
+
+Box2DPlan plan_box2d(const Scene& s) {
+  Box2DPlan p;
+  const double d = s.particles.d_mean();
+  p.units.length_m = s.box2d.length_unit;
+  p.units.mass_kg = sphere_mass(s.particles.density, d);
+
+  if (s.vibration.active()) {
+    p.steps_per_cycle = s.box2d.steps_per_cycle;
+    p.dt = 1.0 / s.vibration.frequency / static_cast<double>(p.steps_per_cycle);
+    p.dt_source = "vibration period / box2d.steps_per_cycle";
+  } else {
+    p.dt = s.box2d.static_dt;
+    p.dt_source = "box2d.static_dt (the container does not vibrate)";
+  }
+  p.h = static_cast<float>(p.dt);
+  p.velocity_iterations = s.box2d.velocity_iterations;
+  p.position_iterations = s.box2d.position_iterations;
+  p.gravity = s.gravity;
+  p.has_walls = has_wall_fixtures(s.container);
+
+  // Restitution: the spec's value, else the mean pair's e of the paper law with the spec's k_n, nu_n.
+  const bool derive_pp = !s.materials.pp.restitution;
+  const bool derive_pw = p.has_walls && !s.materials.pw.restitution;
+  if (derive_pp || derive_pw) {
+    ResolvedContact law = reference_law(s);
+    if (derive_pp)
+      p.e_pp = {law.pp_mean.e, "e of the paper linear law for the mean-diameter pair (materials.particle_particle.k_n, nu_n)"};
+    if (derive_pw)
+      p.e_pw = {law.pw_mean.e, "e of the paper linear law for a mean-diameter particle on a wall (materials.particle_wall.k_n, nu_n)"};
+  }
+  if (!derive_pp) p.e_pp = {*s.materials.pp.restitution, "materials.particle_particle.restitution"};
+  if (p.has_walls && !derive_pw) p.e_pw = {*s.materials.pw.restitution, "materials.particle_wall.restitution"};
+  p.mu_pp = s.materials.pp.mu;
+  p.mu_pw = p.has_walls ? s.materials.pw.mu : 0;
+  if (!p.has_walls) p.e_pw = {0, "no walls"};
+  p.materials = map_materials(p.mu_pp, p.e_pp.e, p.mu_pw, p.e_pw.e, p.has_walls);
+
+  // Restitution threshold (m/s), from the float values Box2D will use.
+  p.e_max = p.materials.pp.e;
+  if (p.has_walls) p.e_max = std::max(p.e_max, static_cast<double>(p.materials.pw.e));
+  const double gh = s.gravity * static_cast<double>(p.h);
+  if (gh <= 0) p.micro_bounce_bound = 0;
+  else if (p.e_max < 1) p.micro_bounce_bound = gh / (1 - p.e_max);
+  else p.micro_bounce_bound = std::numeric_limits<double>::infinity();
+
+  if (s.box2d.restitution_threshold) {
+    p.restitution_threshold = *s.box2d.restitution_threshold;
+    p.threshold_source = "box2d.restitution_threshold";
+  } else if (gh <= 0) {
+    p.restitution_threshold = 0;
+    p.threshold_source = "no gravity: no micro-bounce bound, every approaching contact uses e";
+  } else if (p.e_max < 1) {
+    p.restitution_threshold = kThresholdOverBound * p.micro_bounce_bound;
+    p.threshold_source = "1.5 g dt / (1 - e_max)";
+  } else {
+    p.restitution_threshold = kThresholdOverGhForElastic * gh;
+    p.threshold_source = "e_max = 1 fallback: 2 g dt (keeps resting contacts at rest; no finite bound exists)";
+  }
+  p.threshold_below_bound = p.restitution_threshold < p.micro_bounce_bound;
+
+  p.wall_thickness = s.box2d.wall_thickness_over_d * d;
+  p.wall_skin = p.units.length_si(b2_polygonRadius);
+  return p;
+}
+
+nlohmann::json Box2DPlan::to_json() const {
+  using nlohmann::json;
+  const UnitScale& u = units;
+  const double h_s = static_cast<double>(h);
+  auto finite_or_null = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json threshold = {
+      {"value_m_s", restitution_threshold},
+      {"value_box2d_units", u.velocity(restitution_threshold)},
+      {"source", threshold_source},
+      {"e_max", e_max},
+      {"micro_bounce_bound_m_s", finite_or_null(micro_bounce_bound)},
+      {"micro_bounce_bound_formula", "g dt / (1 - e_max)"},
+      {"below_bound", threshold_below_bound},
+      {"set_on", "every fixture (Box2D mixes thresholds by min)"}};
+  if (threshold_below_bound)
+    threshold["warning"] = "threshold below the micro-bounce bound: resting contacts bounce forever at e g dt / (1 - e)";
+  json restitution_behaviour = {
+      {"rule", "e applies to the relative normal speed after the step's gravity; impacts slower than the threshold are inelastic"},
+      {"e_eff_pre_step", "e (1 + g dt / v_in)"},
+      {"g_dt_m_s", gravity * h_s}};
+  return {
+      {"contact_model", kBox2DContactModel},
+      {"contact_model_description", kBox2DContactModelDescription},
+      {"library", "Box2D " + std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." +
+                      std::to_string(b2_version.revision) + " (system libbox2d)"},
+      {"units",
+       {{"length_unit_m", u.length_m},
+        {"time_unit_s", UnitScale::time_s},
+        {"mass_unit_kg", u.mass_kg},
+        {"mass_unit_is", "solid-sphere mass of the mean diameter"},
+        {"velocity_unit_m_s", u.velocity_si(1)},
+        {"force_unit_N", u.force_si(1, 1)}}},
+      {"time_step",
+       {{"dt_s", dt},
+        {"dt_float_s", h_s},
+        {"steps_per_cycle", steps_per_cycle > 0 ? json(steps_per_cycle) : json(nullptr)},
+        {"source", dt_source}}},
+      {"iterations", {{"velocity", velocity_iterations}, {"position", position_iterations}}},
+      {"gravity_m_s2", gravity},
+      {"materials",
+       {{"particle_particle", {{"mu", mu_pp}, {"restitution", e_pp.e}, {"restitution_source", e_pp.source}}},
+        {"particle_wall", has_walls ? json{{"mu", mu_pw}, {"restitution", e_pw.e}, {"restitution_source", e_pw.source}}
+                                    : json("no walls")},
+        {"box2d", materials.to_json()}}},
+      {"restitution_threshold", threshold},
+      {"restitution_behaviour", restitution_behaviour},
+      {"mass_and_inertia",
+       {{"mass", "solid sphere rho pi d^3 / 6 (SetMassData after CreateFixture; fixture density 0)"},
+        {"inertia", "m d^2 / 10 (solid_sphere) or m d^2 / 8 (disc)"}}},
+      {"solver",
+       {{"continuous_physics", true},
+        {"bullet_bodies", false},
+        {"sub_stepping", false},
+        {"warm_starting", true},
+        {"sleeping", false},
+        {"why", "CCD on: cheap, catches fast particle-wall impacts; sleeping off: sleep tolerances are "
+                "velocity constants in Box2D units and kinematic contact wakes islands anyway"}}},
+      {"container",
+       {{"body", "one kinematic body, one box fixture per wall; velocity set each step to (y(t+dt) - y_body) / dt"},
+        {"wall_thickness_m", has_walls ? json(wall_thickness) : json(nullptr)},
+        {"polygon_skin_m", wall_skin},
+        {"skin_compensated", "boxes shrunk by the skin so the contact surface is the nominal wall face"},
+        {"floor_extends_under_walls", true}}},
+      {"compile_time_constants_si",
+       {{"linear_slop_m", u.length_si(b2_linearSlop)},
+        {"resting_penetration_m", u.length_si(b2_linearSlop)},
+        {"polygon_radius_m", u.length_si(b2_polygonRadius)},
+        {"aabb_extension_m", u.length_si(b2_aabbExtension)},
+        {"aabb_multiplier", b2_aabbMultiplier},
+        {"max_linear_correction_m", u.length_si(b2_maxLinearCorrection)},
+        {"max_speed_m_s", u.velocity_si(b2_maxTranslation / h_s)},
+        {"max_angular_speed_rad_s", u.angular_velocity_si(b2_maxRotation / h_s)},
+        {"baumgarte", b2_baumgarte},
+        {"toi_baumgarte", b2_toiBaumgarte},
+        {"max_sub_steps", b2_maxSubSteps},
+        {"max_toi_contacts", b2_maxTOIContacts}}}};
+}
+
+}  // namespace shaker::box2d

@@ -1,0 +1,156 @@
+#include "observe/wall_shear.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "observe/csv_text.h"
+
+namespace shaker {
+
+void WallShear::begin(const RunContext& ctx) {
+  const int bins = bins_;
+  *this = WallShear(bins);
+  ctx_ = ctx;
+  spc_ = ctx.steps_per_cycle;
+  cycles_ = ctx.measure_cycles;
+  applicable_ = spc_ > 0 && cycles_ > 0 && bins_ > 0;
+  if (!applicable_) return;
+  motion_.begin(ctx);
+  bin_steps_ = steps_per_phase_bin(spc_, bins_);
+  const std::size_t cb = static_cast<std::size_t>(cycles_) * bins_;
+  tang_.assign(cb, 0.0), norm_.assign(cb, 0.0), floor_.assign(cb, 0.0);
+  win_steps_.assign(cycles_ * kBedWindows, 0.0);
+  win_imp_.assign(cycles_ * kBedWindows, 0.0);
+  bin_win_.assign(static_cast<std::size_t>(bins_) * kBedWindows, 0.0);
+  down_.assign(cycles_, 0.0), up_.assign(cycles_, 0.0), net_.assign(cycles_, 0.0);
+  steps_seen_.assign(cycles_, 0);
+}
+
+void WallShear::on_step(const StepSample& s) {
+  if (!applicable_ || !s.loads || s.cycle < 0 || s.cycle >= cycles_) return;
+  motion_.on_step(s);
+  const WallLoads& l = *s.loads;
+  const double ft = l[Wall::Left].fy + l[Wall::Right].fy;
+  const double fn = std::abs(l[Wall::Left].fx) + std::abs(l[Wall::Right].fx);
+  const long c = s.cycle;
+  const int b = phase_bin_of_step(s.step_in_cycle, spc_, bins_);
+  const std::size_t k = static_cast<std::size_t>(c) * bins_ + b;
+  tang_[k] += ft, norm_[k] += fn, floor_[k] += l[Wall::Floor].fy;
+  const double dt = ctx_.dt;
+  (ft < 0 ? down_[c] : up_[c]) += std::abs(ft) * dt;
+  net_[c] += ft * dt;
+  const int w = static_cast<int>(motion_.window());
+  win_steps_[c * kBedWindows + w] += 1;
+  win_imp_[c * kBedWindows + w] += ft * dt;
+  bin_win_[static_cast<std::size_t>(b) * kBedWindows + w] += 1;
+  ++steps_seen_[c];
+}
+
+nlohmann::json WallShear::finish() {
+  nlohmann::json j;
+  j["applicable"] = applicable_;
+  if (!applicable_) {
+    j["reason"] = "no vibration cycles (static scene)";
+    return j;
+  }
+  std::vector<long> done;
+  for (long c = 0; c < cycles_; ++c)
+    if (steps_seen_[c] == spc_) done.push_back(c);
+  const double T = spc_ * ctx_.dt, Mg = ctx_.bed_mass * ctx_.gravity;
+  auto series = [&](auto f) {
+    std::vector<double> v;
+    for (long c : done) v.push_back(f(c));
+    return v;
+  };
+  // Phase profiles.
+  std::vector<Estimate> tang(bins_), norm(bins_), flo(bins_);
+  std::vector<double> tv(bins_), nv(bins_), fv(bins_);
+  for (int b = 0; b < bins_; ++b) {
+    const double n = static_cast<double>(std::max(1L, bin_steps_[b]));
+    auto at = [&](const std::vector<double>& v) {
+      return series([&](long c) { return bin_steps_[b] > 0 ? v[c * bins_ + b] / n : kNaN; });
+    };
+    tang[b] = block_mean(at(tang_)), norm[b] = block_mean(at(norm_)), flo[b] = block_mean(at(floor_));
+    tv[b] = tang[b].value, nv[b] = norm[b].value, fv[b] = flo[b].value;
+  }
+  const Estimate down = block_mean(series([&](long c) { return down_[c]; }));
+  const Estimate up = block_mean(series([&](long c) { return up_[c]; }));
+  const Estimate ratio = block_ratio(series([&](long c) { return down_[c]; }), series([&](long c) { return up_[c]; }));
+  const Estimate net = block_mean(series([&](long c) { return net_[c] / T; }));
+  Estimate win_net[kBedWindows], win_deg[kBedWindows];
+  for (int w = 0; w < kBedWindows; ++w) {
+    win_net[w] = block_mean(series([&](long c) { return win_imp_[c * kBedWindows + w] / T; }));
+    win_deg[w] = block_mean(series([&](long c) { return win_steps_[c * kBedWindows + w] * 360.0 / spc_; }));
+  }
+  int bmin = -1, bmax = -1;
+  for (int b = 0; b < bins_; ++b) {
+    if (!std::isfinite(tv[b])) continue;
+    if (bmin < 0 || tv[b] < tv[bmin]) bmin = b;
+    if (bmax < 0 || tv[b] > tv[bmax]) bmax = b;
+  }
+  const std::vector<double> centres = phase_bin_centres_deg(bins_);
+  const double peak_down = bmin >= 0 ? std::max(0.0, -tv[bmin]) : kNaN;
+  const double peak_up = bmax >= 0 ? std::max(0.0, tv[bmax]) : kNaN;
+
+  j["definition"] = "docs/observables.md#wall_shear (v1)";
+  j["cycles"] = static_cast<long>(done.size());
+  j["bins"] = bins_;
+  j["bed_weight_N"] = Mg;
+  j["phase_deg"] = centres;
+  j["tangential_N"] = num_array(tv);
+  j["normal_N"] = num_array(nv);
+  j["floor_N"] = num_array(fv);
+  nlohmann::json tci = nlohmann::json::array(), nci = nlohmann::json::array();
+  for (int b = 0; b < bins_; ++b) tci.push_back(interval_json(tang[b])), nci.push_back(interval_json(norm[b]));
+  j["tangential_ci95_N"] = tci;
+  j["normal_ci95_N"] = nci;
+  j["net_tangential_N"] = num(net.value);
+  j["net_over_Mg"] = num(Mg > 0 ? net.value / Mg : kNaN);
+  j["net_ci95"] = interval_json(net);
+  j["impulse_down_Ns"] = num(down.value);
+  j["impulse_up_Ns"] = num(up.value);
+  j["down_up_ratio"] = num(ratio.value);
+  for (int w = 0; w < kBedWindows; ++w) {
+    j["net_by_window"][window_name(BedWindow(w))] = num(win_net[w].value);
+    j["window_deg"][window_name(BedWindow(w))] = num(win_deg[w].value);
+    j["ci95"]["net_by_window"][window_name(BedWindow(w))] = interval_json(win_net[w]);
+    j["ci95"]["window_deg"][window_name(BedWindow(w))] = interval_json(win_deg[w]);
+  }
+  j["peak_down_N"] = num(peak_down);
+  j["peak_up_N"] = num(peak_up);
+  j["peak_down_phase_deg"] = bmin >= 0 ? num(centres[bmin]) : nullptr;
+  j["peak_up_phase_deg"] = bmax >= 0 ? num(centres[bmax]) : nullptr;
+  j["peak_down_over_Mg"] = num(Mg > 0 ? peak_down / Mg : kNaN);
+  j["peak_up_over_Mg"] = num(Mg > 0 ? peak_up / Mg : kNaN);
+  j["ci95"]["net_tangential_N"] = interval_json(net);
+  j["ci95"]["impulse_down_Ns"] = interval_json(down);
+  j["ci95"]["impulse_up_Ns"] = interval_json(up);
+  j["ci95"]["down_up_ratio"] = interval_json(ratio);
+  j["ci95"]["peak_down_N"] = bmin >= 0 ? interval_json(Estimate{-tv[bmin], kNaN, -tang[bmin].hi, -tang[bmin].lo})
+                                       : nlohmann::json(nullptr);
+  j["ci95"]["peak_up_N"] = bmax >= 0 ? interval_json(tang[bmax]) : nlohmann::json(nullptr);
+  j["bed_motion"] = {{"landings", motion_.landings()},
+                     {"impacts_capped_at_90deg", motion_.capped_impacts()},
+                     {"momentum_anchors", motion_.anchors()},
+                     {"max_anchor_residual_over_MgT", motion_.max_anchor_residual()},
+                     {"impact_end_u_tolerance_m_s", motion_.u_tolerance()}};
+  j["file"] = "wall_shear.csv";
+
+  CsvText csv({"phase_deg", "tangential_N", "tangential_lo_N", "tangential_hi_N", "normal_N", "normal_lo_N",
+               "normal_hi_N", "floor_N", "flight_fraction", "impact_fraction", "rest_fraction"});
+  for (int b = 0; b < bins_; ++b) {
+    const double* bw = &bin_win_[static_cast<std::size_t>(b) * kBedWindows];
+    const double tot = std::max(1.0, bw[0] + bw[1] + bw[2]);
+    csv.row({centres[b], tv[b], tang[b].lo, tang[b].hi, nv[b], norm[b].lo, norm[b].hi, fv[b], bw[0] / tot,
+             bw[1] / tot, bw[2] / tot});
+  }
+  csv_ = csv.str();
+  return j;
+}
+
+std::vector<std::pair<std::string, std::string>> WallShear::files() const {
+  if (csv_.empty()) return {};
+  return {{"wall_shear.csv", csv_}};
+}
+
+}  // namespace shaker

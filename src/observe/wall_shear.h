@@ -1,0 +1,51 @@
+#pragma once
+// Fig. 4: the total vertical (tangential) force of both side walls on the bed against phase, and
+// what it adds up to per cycle (docs/observables.md, "wall_shear").
+//
+// Per step, F_t = loads[Left].fy + loads[Right].fy (positive = upward on the bed) and
+// F_n = |loads[Left].fx| + |loads[Right].fx|. Phase profiles are bin means over steps and cycles
+// (72 bins of 5 degrees). Per cycle: impulse_down = -sum(min(F_t, 0)) dt, impulse_up =
+// sum(max(F_t, 0)) dt, net = sum(F_t) dt / T (the cycle-mean force), and the net split by the bed
+// windows of BedMotion (flight / impact / rest), each a contribution to the cycle-mean force.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "observe/bed_motion.h"
+#include "observe/block_stats.h"
+#include "observe/observer.h"
+#include "observe/phase_bins.h"
+
+namespace shaker {
+
+class WallShear : public Observer {
+ public:
+  explicit WallShear(int bins = kPhaseBins) : bins_(bins) {}
+
+  std::string name() const override { return "wall_shear"; }
+  bool needs_wall_loads() const override { return true; }
+  int frames_per_cycle() const override { return 1; }  ///< momentum anchor for the impact window
+  void begin(const RunContext& ctx) override;
+  void on_step(const StepSample& s) override;
+  void on_frame(const Frame& f) override { motion_.on_frame(f); }
+  nlohmann::json finish() override;
+  std::vector<std::pair<std::string, std::string>> files() const override;
+
+ private:
+  int bins_;
+  RunContext ctx_;
+  bool applicable_ = false;
+  long spc_ = 0, cycles_ = 0;
+  BedMotion motion_;
+  std::vector<long> bin_steps_;          ///< steps per bin in one cycle
+  std::vector<double> tang_, norm_, floor_;  ///< [cycle][bin] sums of force over steps
+  std::vector<double> win_steps_;        ///< [cycle][window] steps in the window
+  std::vector<double> bin_win_;          ///< [bin][window] steps (all cycles)
+  std::vector<double> down_, up_, net_;  ///< [cycle] impulses (N s)
+  std::vector<double> win_imp_;          ///< [cycle][window] net impulse (N s)
+  std::vector<long> steps_seen_;         ///< [cycle]
+  std::string csv_;
+};
+
+}  // namespace shaker

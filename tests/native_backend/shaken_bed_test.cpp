@@ -1,0 +1,161 @@
+// A small shaken bed: the neighbour list never misses a contact, the floor carries the weight,
+// the container follows its trajectory exactly, friction-free scenes keep no history, and runs
+// are bitwise reproducible.
+
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "native_backend/native_backend.h"
+#include "native_backend/neighbour_list.h"
+#include "scene/container_motion.h"
+#include "scene/packing.h"
+#include "scene/scene_json.h"
+#include "support/small_scenes.h"
+
+namespace shaker {
+namespace {
+
+nlohmann::json small_bed(int count = 200, double width_over_d = 20) {
+  return {{"particles", {{"count", count}, {"diameter", {{"min", 0.9e-3}, {"max", 1.1e-3}}}, {"density", 2500}}},
+          {"container", {{"width_over_d", width_over_d}, {"wall_height_over_d", 100}}},
+          {"vibration", {{"frequency", 20}, {"amplitude_over_d", 1.0}}},
+          {"materials", test::table1_materials()},
+          {"time_step", {{"dt", 3.504e-6}}},
+          {"run", {{"warmup_cycles", 1}, {"measure_cycles", 1}}}};
+}
+
+void settle(Backend& b, double seconds) {
+  for (long k = 0; k < std::lround(seconds / b.dt()); ++k) b.step();
+}
+
+TEST(NativeNeighbourList, ListMatchesBruteForceOnRandomSets) {
+  Rng rng(3);
+  std::vector<double> x(500), y(500), r(500);
+  for (int i = 0; i < 500; ++i) x[i] = rng.uniform(0, 0.03), y[i] = rng.uniform(0, 0.02), r[i] = rng.uniform(4.5e-4, 5.5e-4);
+  const double skin = 2e-4;
+  native::NeighbourList nl(skin, true);
+  nl.build(x, y, r);
+  std::set<std::pair<int, int>> listed;
+  for (int i = 0; i < 500; ++i)
+    for (int k = nl.row_start()[i]; k < nl.row_start()[i + 1]; ++k) listed.insert({i, nl.partner()[k]});
+  std::size_t expected = 0;
+  for (int i = 0; i < 500; ++i)
+    for (int j = i + 1; j < 500; ++j) {
+      double dx = x[i] - x[j], dy = y[i] - y[j], cut = r[i] + r[j] + skin;
+      if (dx * dx + dy * dy < cut * cut) {
+        ++expected;
+        EXPECT_TRUE(listed.count({i, j})) << i << "," << j;
+      }
+    }
+  EXPECT_EQ(listed.size(), expected);
+}
+
+TEST(NativeNeighbourList, ProductionSkinGivesBitwiseTheAllPairsTrajectoryOnAShakenBed) {
+  // With skin 100 d every pair of this small bed is listed and the list is never rebuilt: the
+  // brute-force reference. Forces sum in the same (i, sorted j) order, so any contact the
+  // production list missed, or any history it lost across a rebuild, changes the bits.
+  auto spec = small_bed(150, 15);
+  Scene prod = parse_scene(spec);
+  spec["native"] = {{"skin_over_d", 10.0}};
+  Scene brute = parse_scene(spec);
+  auto a = create_native_backend(prod, 1), b = create_native_backend(brute, 1);
+  auto run = [](Backend& be) {
+    settle(be, 0.1);
+    be.start_vibration();
+    for (int k = 0; k < 3 * 14270; ++k) be.step();  // three shaken cycles, take-off and landing
+  };
+  run(*a);
+  run(*b);
+  ParticleState sa, sb;
+  a->read_state(sa);
+  b->read_state(sb);
+  EXPECT_GT(a->neighbour_rebuilds(), 50);
+  EXPECT_LE(b->neighbour_rebuilds(), 2);
+  for (std::size_t i = 0; i < sa.size(); ++i) {
+    ASSERT_EQ(sa.x[i], sb.x[i]) << "particle " << i;
+    ASSERT_EQ(sa.vy[i], sb.vy[i]) << "particle " << i;
+    ASSERT_EQ(sa.omega[i], sb.omega[i]) << "particle " << i;
+  }
+}
+
+/// Mean floor and side-wall vertical force over 20000 steps of a settled bed, in bed weights.
+std::pair<double, double> settled_loads(const nlohmann::json& spec) {
+  Scene s = parse_scene(spec);
+  auto b = create_native_backend(s, 1);
+  settle(*b, 0.3);
+  b->record_wall_loads(true);
+  double fy = 0, side = 0;
+  const int steps = 20000;
+  for (int k = 0; k < steps; ++k) {
+    b->step();
+    fy += b->wall_loads()[Wall::Floor].fy / steps;
+    side += (b->wall_loads()[Wall::Left].fy + b->wall_loads()[Wall::Right].fy) / steps;
+  }
+  ParticleState st;
+  b->read_state(st);
+  double weight = 0;
+  for (double m : st.m) weight += m * 9.81;
+  return {fy / weight, side / weight};
+}
+
+TEST(NativeBed, FloorCarriesTheSettledBedWeightWithFrictionlessWalls) {
+  auto spec = small_bed();
+  spec["materials"]["particle_wall"]["mu"] = 0;
+  auto [floor, side] = settled_loads(spec);
+  EXPECT_NEAR(floor, 1.0, 0.005);
+  EXPECT_EQ(side, 0.0);
+}
+
+TEST(NativeBed, FloorAndFrictionalWallsTogetherCarryTheSettledBedWeight) {
+  // With wall friction the side walls take a share of either sign (stuck springs left by the
+  // pouring); floor + walls must still balance the weight.
+  auto [floor, side] = settled_loads(small_bed());
+  EXPECT_NEAR(floor + side, 1.0, 0.005);
+}
+
+TEST(NativeBed, ContainerFollowsTheSineExactlyAfterTheRamp) {
+  Scene s = parse_scene(small_bed(50, 20));
+  auto b = create_native_backend(s, 1);
+  b->start_vibration();
+  const double a = 1e-3, w = 2 * M_PI * 20;
+  double worst = 0;
+  for (int k = 1; k <= 5 * 14270; ++k) {
+    b->step();
+    double t = b->time();
+    if (t > 1.0 / 20) worst = std::max(worst, std::abs(b->container().y - a * std::sin(w * t)));
+  }
+  EXPECT_LT(worst, 1e-9 * a);
+}
+
+TEST(NativeBed, NoTangentialHistoryOrRotationWithoutFriction) {
+  auto spec = small_bed(50, 20);
+  spec["materials"]["particle_particle"]["mu"] = 0;
+  spec["materials"]["particle_wall"]["mu"] = 0;
+  auto b = create_native_backend(parse_scene(spec), 1);
+  EXPECT_FALSE(b->active()["tangential_history"].get<bool>());
+  EXPECT_FALSE(b->active()["rotation"].get<bool>());
+  auto f = create_native_backend(parse_scene(small_bed(50, 20)), 1);
+  EXPECT_TRUE(f->active()["tangential_history"].get<bool>());
+  EXPECT_FALSE(f->active()["wall_load_recording"].get<bool>());
+}
+
+TEST(NativeBed, SameSpecAndSeedGiveBitwiseIdenticalState) {
+  Scene s = parse_scene(small_bed(100, 20));
+  auto a = create_native_backend(s, 1), b = create_native_backend(s, 1);
+  for (auto* be : {a.get(), b.get()}) {
+    settle(*be, 0.05);
+    be->start_vibration();
+    for (int k = 0; k < 14270; ++k) be->step();
+  }
+  ParticleState sa, sb;
+  a->read_state(sa);
+  b->read_state(sb);
+  EXPECT_EQ(sa.x, sb.x);
+  EXPECT_EQ(sa.vy, sb.vy);
+  EXPECT_EQ(sa.omega, sb.omega);
+}
+
+}  // namespace
+}  // namespace shaker
