@@ -17,9 +17,9 @@ option(SHAKER_OPENMP "Enable the OpenMP path of the native backend" ON)
 # No -ffast-math anywhere: it removes the NaN/Inf checks the stability guard relies on.
 add_compile_options(-Wall -Wextra)
 # GCC 12 reports false -Warray-bounds positives inside libstdc++'s _Rb_tree for nlohmann::json
-# initializer lists (GCC bug 107138 family); real out-of-bounds accesses are caught by the ASan CI pass.
+# initializer lists (GCC bug 107138 family) and false -Wrestrict for string concatenation (bug 105329); real out-of-bounds accesses are caught by the ASan CI pass.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-array-bounds)
+  add_compile_options(-Wno-array-bounds -Wno-restrict)
 endif()
 if(SHAKER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -107,6 +107,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   double aw = s.vibration.amplitude * 2 * M_PI * s.vibration.frequency;
   limits_.max_overlap_fraction = s.native.max_overlap_fraction;
   limits_.ke_factor = s.native.ke_blowup_factor;
+  limits_.dt = plan_.dt;
   limits_.energy_scale = ke0 + 0.5 * mass * aw * aw + mass * s.gravity * std::max(top, s.particles.d_mean());
   nl_.build(p_.x, p_.y, p_.r);
   compute_forces();  // forces at t = 0 for the first half kick
@@ -255,9 +256,23 @@ void check_native_time_step(const Scene& s) {
 }
 
 std::vector<std::string> native_ignored_fields(const Scene& scene) {
+  // Box2D's own section, and the tangential spring of models that have none.
+  const ContactModelDef& m = find_contact_model(scene.contact_model, "/contact_model");
+  const bool spring = m.keeps_tangential_history();
+  std::vector<std::string> out;
+  for (const auto& leaf : scene.leaves) {
+    bool box2d = leaf.rfind("/box2d", 0) == 0;
+    bool k_t = leaf.size() > 4 && leaf.compare(leaf.size() - 4, 4, "/k_t") == 0 && leaf.rfind("/materials", 0) == 0;
+    if (box2d || (k_t && !spring)) out.push_back(leaf);
+  }
+  return out;
+}
+
+std::vector<std::string> native_used_fields(const Scene& scene) {
+  auto ignored = native_ignored_fields(scene);
   std::vector<std::string> out;
   for (const auto& leaf : scene.leaves)
-    if (leaf.rfind("/box2d", 0) == 0) out.push_back(leaf);
+    if (std::find(ignored.begin(), ignored.end(), leaf) == ignored.end()) out.push_back(leaf);
   return out;
 }
 

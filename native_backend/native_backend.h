@@ -14,6 +14,7 @@ namespace shaker {
 std::unique_ptr<Backend> create_native_backend(const Scene& scene, int threads);
 nlohmann::json describe_native(const Scene& scene);
 std::vector<std::string> native_ignored_fields(const Scene& scene);
+std::vector<std::string> native_used_fields(const Scene& scene);
 /// Refuses (SpecError, exit 2) a time step above the stable bound unless scene.allow_unstable.
 void check_native_time_step(const Scene& scene);
 

@@ -26,6 +26,16 @@ std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const Neig
         !std::isfinite(p.w[i]))
       return fail("nan", static_cast<int>(i), NAN, "non-finite position or velocity");
   }
+  // A particle that moves a large part of its diameter per step can pass through a partner or a
+  // wall between two force evaluations (silently wrong, not unstable-looking): stop it.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double step_len = std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) * lim.dt;
+    if (step_len > 0.25 * 2 * p.r[i]) {
+      std::ostringstream m;
+      m << "particle moves " << step_len / (2 * p.r[i]) << " diameters per step (limit 0.25): contacts would be stepped over";
+      return fail("speed", static_cast<int>(i), step_len / (2 * p.r[i]), m.str());
+    }
+  }
   // Overlaps: particle pairs from the list (complete within the skin) and the walls.
   double worst = 0;
   int worst_i = -1;

@@ -15,6 +15,7 @@ struct GuardLimits {
   double max_overlap_fraction = 0.1;  ///< overlap / smaller diameter
   double energy_scale = 0;            ///< J: 1/2 M (a omega)^2 + M g L + initial KE
   double ke_factor = 100;
+  double dt = 0;                      ///< s, for the per-step travel limit
 };
 
 std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,

@@ -237,9 +237,12 @@ nlohmann::json ConvectionCells::finish() {
       const std::vector<double> ps = smooth(stream_function(sum_blocks(rest)));
       for (int side = 0; side < 2; ++side) loo[side].push_back(find_centre(ps, side));
     }
-    // Halves for the cross-fitted J: alternate blocks, so both halves span the whole run.
+    // Halves for the cross-fitted J: the first and the second half of the run. (Alternating blocks
+    // would put every block boundary between the halves; a particle rattling across a line near a
+    // boundary makes the net counts of adjacent blocks anti-correlated, which biases a cross-fit.)
     std::vector<int> half[2];
-    for (std::size_t k = 0; k < used.size(); ++k) half[k % 2].push_back(used[k]);
+    const std::size_t first_half = (used.size() + 1) / 2;
+    for (std::size_t k = 0; k < used.size(); ++k) half[k < first_half ? 0 : 1].push_back(used[k]);
     Centre hc[2][2];  // [half][side]
     for (int hf = 0; hf < 2; ++hf) {
       if (half[hf].empty()) continue;
@@ -261,7 +264,7 @@ nlohmann::json ConvectionCells::finish() {
       if (!half[0].empty() && !half[1].empty()) {
         std::vector<double> net, dn, upc, cyc;
         for (std::size_t k = 0; k < used.size(); ++k) {
-          const Centre& c = hc[1 - k % 2][side];
+          const Centre& c = hc[k < first_half ? 1 : 0][side];
           const Counts one = sum_blocks({used[k]});
           const SegmentFlux f = flux(one, wall_dist(c, side), c.y, side);
           if (!std::isfinite(f.down)) continue;

@@ -1,0 +1,121 @@
+// The CLI end to end: a ten-line two-particle spec runs and writes a complete record, runs are
+// reproducible across processes, a numerical failure exits 3 with status "unstable", and the
+// exit codes and help are as documented.
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "support/small_scenes.h"
+#include "support/test_support.h"
+
+namespace shaker {
+namespace {
+
+using nlohmann::json;
+
+json two_particles() {
+  // About ten lines: no container, vibration or observables.
+  return json::parse(R"({
+    "particles": {"density": 2500, "list": [
+      {"x": 0.0,    "y": 0.0, "d": 1e-3, "vx":  0.25},
+      {"x": 0.0011, "y": 0.0, "d": 1e-3, "vx": -0.25}]},
+    "materials": {"particle_particle": {"k_n": 5289, "nu_n": 8.337e-3, "mu": 0.5}},
+    "gravity": 0,
+    "time_step": {"fraction_of_contact_time": 0.02},
+    "run": {"duration": 2e-3}
+  })");
+}
+
+TEST(Cli, TwoParticleSpecRunsAndWritesACompleteRecord) {
+  test::TempDir dir;
+  test::write_json(dir / "two.json", two_particles());
+  auto r = test::run_shaker("run '" + (dir / "two.json").string() + "' --quiet --out '" + (dir / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  json res = test::read_json(dir / "out" / "result.json");
+  for (const char* key : {"schema_version", "backend", "contact_model", "spec", "ignored_fields", "active", "seed",
+                          "threads", "version", "build", "host", "wall_time_s", "steps", "particles",
+                          "ns_per_particle_step", "status", "observables"})
+    EXPECT_TRUE(res.contains(key)) << key;
+  EXPECT_EQ(res["status"], "ok");
+  EXPECT_EQ(res["particles"], 2);
+  // Head-on: momentum conserved, separation speed = e * approach speed (e = 0.800, mean pair).
+  auto vx = res["final_state"]["vx"];
+  EXPECT_NEAR(vx[0].get<double>() + vx[1].get<double>(), 0.0, 1e-12);
+  EXPECT_NEAR((vx[1].get<double>() - vx[0].get<double>()) / 0.5, 0.80, 0.02);
+}
+
+TEST(Cli, SameSpecGivesTheSameStateHashInTwoProcesses) {
+  test::TempDir dir;
+  json spec = test::read_json(test::source_dir() / "experiments/baseline.json");
+  spec["particles"]["count"] = 120;
+  spec["container"]["width_over_d"] = 12;
+  spec["run"] = {{"settle", {{"min_time", 0.02}, {"max_time", 0.05}}}, {"warmup_cycles", 0}, {"measure_cycles", 1}};
+  spec["observables"] = json::array();
+  test::write_json(dir / "s.json", spec);
+  std::string hashes[2];
+  for (int k = 0; k < 2; ++k) {
+    auto out = dir / ("o" + std::to_string(k));
+    auto r = test::run_shaker("run '" + (dir / "s.json").string() + "' --quiet --out '" + out.string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    hashes[k] = test::read_json(out / "result.json")["final_state_hash"];
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+}
+
+TEST(Cli, NumericalBlowUpExitsThreeWithAnUnstableRecord) {
+  test::TempDir dir;
+  json spec = two_particles();
+  // Table 1 stiffness x 1000 at the paper's dt: omega dt ~ 10, far beyond the bound of 2.
+  spec["materials"]["particle_particle"]["k_n"] = 5.289e6;
+  spec["time_step"] = {{"dt", 3.504e-6}};
+  test::write_json(dir / "s.json", spec);
+  auto refused = test::run_shaker("run '" + (dir / "s.json").string() + "' --quiet --out '" + (dir / "a").string() + "'");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  auto r = test::run_shaker("run '" + (dir / "s.json").string() + "' --allow-unstable --quiet --out '" +
+                            (dir / "b").string() + "'");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  json res = test::read_json(dir / "b" / "result.json");
+  EXPECT_EQ(res["status"], "unstable");
+  EXPECT_TRUE(res["failure"].contains("step"));
+  EXPECT_TRUE(res["failure"].contains("particle"));
+}
+
+TEST(Cli, HelpAndVersionExitZeroAndUnknownOptionExitsTwo) {
+  EXPECT_EQ(test::run_shaker("--version").exit_code, 0);
+  EXPECT_EQ(test::run_shaker("run --help").exit_code, 0);
+  EXPECT_EQ(test::run_shaker("validate --help").exit_code, 0);
+  auto r = test::run_shaker("run x.json --backend bullet");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(test::run_shaker("run /nonexistent/spec.json").exit_code, 2);
+}
+
+TEST(Cli, ValidatePrintsTheBaselineContactTimeAndRestitution) {
+  auto r = test::run_shaker("validate '" + (test::source_dir() / "experiments/baseline.json").string() + "' --backend native");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  json v = json::parse(r.output);
+  const json& law = v["backends"]["native"]["contact_law"];
+  EXPECT_NEAR(law["mean_pair"]["contact_time_s"].get<double>(), 3.50e-5, 0.005e-5);
+  EXPECT_NEAR(law["mean_pair"]["restitution"].get<double>(), 0.800, 0.0005);
+  EXPECT_EQ(law["normal_force_clamped"], false);
+  EXPECT_EQ(v["backends"]["native"]["time_step"]["steps_per_cycle"], 14270);
+}
+
+TEST(Cli, SetOverridesAFieldAndSweepDryRunListsPoints) {
+  test::TempDir dir;
+  json spec = test::read_json(test::source_dir() / "experiments/baseline.json");
+  spec["sweep"] = {{"vibration.amplitude_over_d", {0.5, 1.0}}};
+  spec["seeds"] = {1, 2};
+  test::write_json(dir / "s.json", spec);
+  auto r = test::run_shaker("run '" + (dir / "s.json").string() + "' --dry-run");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("4 point(s)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("001_amplitude_over_d=0.5_s2"), std::string::npos) << r.output;
+  auto v = test::run_shaker("validate '" + (test::source_dir() / "experiments/baseline.json").string() +
+                            "' --set vibration.gamma=1.0 --backend native");
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_NEAR(json::parse(v.output)["scene"]["vibration"]["gamma"].get<double>(), 1.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace shaker

@@ -1,0 +1,124 @@
+// Bad input fails before anything runs: exit status 2, a message naming the JSON path, nothing written.
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "support/test_support.h"
+
+namespace shaker {
+namespace {
+
+using nlohmann::json;
+
+json baseline() { return test::read_json(test::source_dir() / "experiments/baseline.json"); }
+
+struct BadSpec {
+  std::string name;
+  std::function<void(json&)> mutate;
+  std::string path;  ///< must appear in the message
+};
+
+std::vector<BadSpec> bad_specs() {
+  return {
+      {"UnknownTopLevelKey", [](json& j) { j["partciles"] = 1; }, "/partciles"},
+      {"UnknownNestedKey", [](json& j) { j["particles"]["densty"] = 2500; }, "/particles/densty"},
+      {"NegativeDensity", [](json& j) { j["particles"]["density"] = -1; }, "/particles/density"},
+      {"DensityAsString", [](json& j) { j["particles"]["density"] = "heavy"; }, "/particles/density"},
+      {"ZeroCount", [](json& j) { j["particles"]["count"] = 0; }, "/particles/count"},
+      {"FractionalCount", [](json& j) { j["particles"]["count"] = 10.5; }, "/particles/count"},
+      {"MinAboveMaxDiameter", [](json& j) { j["particles"]["diameter"] = {{"min", 2e-3}, {"max", 1e-3}}; }, "/particles/diameter/min"},
+      {"NegativeDiameter", [](json& j) { j["particles"]["diameter"]["min"] = -1e-3; }, "/particles/diameter/min"},
+      {"MissingDiameterMax", [](json& j) { j["particles"]["diameter"].erase("max"); }, "/particles/diameter/max"},
+      {"CountAndDepthBoth", [](json& j) { j["particles"]["bed_depth_over_d"] = 20; }, "/particles/bed_depth_over_d"},
+      {"UnknownInertia", [](json& j) { j["particles"]["inertia"] = "hollow"; }, "/particles/inertia"},
+      {"RestitutionAboveOne", [](json& j) { auto& m = j["materials"]["particle_particle"]; m.erase("nu_n"); m["restitution"] = 1.2; }, "/materials/particle_particle/restitution"},
+      {"RestitutionZero", [](json& j) { auto& m = j["materials"]["particle_wall"]; m.erase("nu_n"); m["restitution"] = 0; }, "/materials/particle_wall/restitution"},
+      {"NegativeFriction", [](json& j) { j["materials"]["particle_wall"]["mu"] = -0.1; }, "/materials/particle_wall/mu"},
+      {"ZeroStiffness", [](json& j) { j["materials"]["particle_particle"]["k_n"] = 0; }, "/materials/particle_particle/k_n"},
+      {"NegativeDashpot", [](json& j) { j["materials"]["particle_particle"]["nu_n"] = -1; }, "/materials/particle_particle/nu_n"},
+      {"DashpotAndRestitution", [](json& j) { j["materials"]["particle_particle"]["restitution"] = 0.8; }, "/materials/particle_particle/restitution"},
+      {"MissingParticleParticle", [](json& j) { j["materials"].erase("particle_particle"); }, "/materials/particle_particle"},
+      {"MissingMaterials", [](json& j) { j.erase("materials"); }, "/materials"},
+      {"UnknownMaterialKey", [](json& j) { j["materials"]["particle_wall"]["k_normal"] = 1; }, "/materials/particle_wall/k_normal"},
+      {"AmplitudeWithZeroFrequency", [](json& j) { j["vibration"]["frequency"] = 0; }, "/vibration/amplitude_over_d"},
+      {"NegativeFrequency", [](json& j) { j["vibration"]["frequency"] = -20; }, "/vibration/frequency"},
+      {"AmplitudeAndGamma", [](json& j) { j["vibration"]["gamma"] = 1.6; }, "/vibration/gamma"},
+      {"ContainerNarrowerThanParticle", [](json& j) { j["container"] = {{"width", 0.5e-3}}; }, "/container/width"},
+      {"NegativeWidth", [](json& j) { j["container"]["width_over_d"] = -5; }, "/container/width_over_d"},
+      {"UnknownWall", [](json& j) { j["container"]["walls"] = {"floor", "ceiling"}; }, "/container/walls/1"},
+      {"GeneratedBedWithoutFloor", [](json& j) { j["container"]["walls"] = {"left", "right"}; }, "/container/walls"},
+      {"NegativeDt", [](json& j) { j["time_step"]["dt"] = -1e-6; }, "/time_step/dt"},
+      {"DtAboveStableBound", [](json& j) { j["time_step"]["dt"] = 2e-5; }, "/time_step/dt"},
+      {"DtAndFraction", [](json& j) { j["time_step"]["fraction_of_contact_time"] = 0.1; }, "/time_step/fraction_of_contact_time"},
+      {"NegativeCycles", [](json& j) { j["run"]["measure_cycles"] = -5; }, "/run/measure_cycles"},
+      {"SettleMinAboveMax", [](json& j) { j["run"]["settle"] = {{"min_time", 2.0}, {"max_time", 1.0}}; }, "/run/settle/min_time"},
+      {"UnknownObservable", [](json& j) { j["observables"] = {"wall_sheer"}; }, "/observables/0"},
+      {"UnknownContactModel", [](json& j) { j["contact_model"] = "hertz_mindlim"; }, "/contact_model"},
+      {"UnknownBackend", [](json& j) { j["backend"] = "bullet"; }, "/backend"},
+      {"NegativeGravity", [](json& j) { j["gravity"] = -9.81; }, "/gravity"},
+      {"UnknownNativeKey", [](json& j) { j["native"] = {{"skin", 0.1}}; }, "/native/skin"},
+      {"Box2DStepsTooFew", [](json& j) { j["box2d"] = {{"steps_per_cycle", 2}}; }, "/box2d/steps_per_cycle"},
+      {"ParticleListOutsideContainer", [](json& j) { j["particles"] = {{"list", {{{"x", -1.0}, {"y", 0.01}, {"d", 1e-3}}}}}; }, "/particles/list/0/x"},
+      {"StaticSceneWithoutDurationOrSettle", [](json& j) { j.erase("vibration"); j["run"] = {{"settle", false}}; }, "/run/duration"},
+  };
+}
+
+class BadSpecTest : public ::testing::TestWithParam<BadSpec> {};
+
+TEST_P(BadSpecTest, FailsWithExitTwoNamingTheFieldAndWritesNothing) {
+  test::TempDir dir;
+  json spec = baseline();
+  GetParam().mutate(spec);
+  test::write_json(dir / "spec.json", spec);
+  auto r = test::run_shaker("run '" + (dir / "spec.json").string() + "' --quiet --out '" + (dir / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(GetParam().path), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "result.json"));
+}
+
+INSTANTIATE_TEST_SUITE_P(SceneSpec, BadSpecTest, ::testing::ValuesIn(bad_specs()),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(SceneSpecMessages, UnknownKeySuggestsTheClosestKnownKey) {
+  test::TempDir dir;
+  json spec = baseline();
+  spec["particles"]["densty"] = 2500;
+  test::write_json(dir / "spec.json", spec);
+  auto r = test::run_shaker("validate '" + (dir / "spec.json").string() + "'");
+  EXPECT_NE(r.output.find("shaker: error: /particles/densty: unknown key; did you mean \"density\"?"), std::string::npos)
+      << r.output;
+}
+
+TEST(SceneSpecMessages, OutOfRangeNamesTheAllowedRange) {
+  test::TempDir dir;
+  json spec = baseline();
+  spec["materials"]["particle_wall"]["mu"] = -0.1;
+  test::write_json(dir / "spec.json", spec);
+  auto r = test::run_shaker("validate '" + (dir / "spec.json").string() + "'");
+  EXPECT_NE(r.output.find("shaker: error: /materials/particle_wall/mu: must be in [0, 1000], got -0.1"), std::string::npos)
+      << r.output;
+}
+
+TEST(SceneSpecMessages, UnstableTimeStepGivesBothNumbers) {
+  test::TempDir dir;
+  json spec = baseline();
+  spec["time_step"]["dt"] = 2e-5;
+  test::write_json(dir / "spec.json", spec);
+  auto r = test::run_shaker("run '" + (dir / "spec.json").string() + "' --out '" + (dir / "o").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("dt = 2e-05 s exceeds the stable bound 1.01528e-05 s"), std::string::npos) << r.output;
+}
+
+TEST(SceneSpecMessages, MalformedJsonGivesLineAndColumn) {
+  test::TempDir dir;
+  std::ofstream(dir / "bad.json") << "{\n  \"particles\": {\n    \"count\": 10,,\n  }\n}\n";
+  auto r = test::run_shaker("validate '" + (dir / "bad.json").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("malformed JSON at line 3"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace shaker
