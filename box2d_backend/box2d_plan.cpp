@@ -1,5 +1,6 @@
 #include "box2d_backend/box2d_plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -52,7 +53,8 @@ Box2DPlan plan_box2d(const Scene& s) {
   if (derive_pp || derive_pw) {
     ResolvedContact law = reference_law(s);
     if (derive_pp)
-      p.e_pp = {law.pp_mean.e, "e of the paper linear law for the mean-diameter pair (materials.particle_particle.k_n, nu_n)"};
+      p.e_pp = {law.pp_mean.e, "e of the paper linear law for the mean-diameter pair (materials.particle_particle.k_n, nu_n)",
+                law.pp_small.e, law.pp_large.e};
     if (derive_pw)
       p.e_pw = {law.pw_mean.e, "e of the paper linear law for a mean-diameter particle on a wall (materials.particle_wall.k_n, nu_n)"};
   }
@@ -84,7 +86,16 @@ Box2DPlan plan_box2d(const Scene& s) {
     p.restitution_threshold = kThresholdOverGhForElastic * gh;
     p.threshold_source = "e_max = 1 fallback: 2 g dt (keeps resting contacts at rest; no finite bound exists)";
   }
-  p.threshold_below_bound = p.restitution_threshold < p.micro_bounce_bound;
+  if (std::isfinite(p.micro_bounce_bound)) {
+    p.threshold_below_bound = p.restitution_threshold < p.micro_bounce_bound;
+    if (p.threshold_below_bound)
+      p.threshold_warning = "threshold below the micro-bounce bound g dt / (1 - e_max): resting contacts bounce "
+                            "forever at e g dt / (1 - e)";
+  } else if (p.restitution_threshold <= gh) {
+    // e_max = 1: a resting contact reaches the solver at g dt and rebounds elastically unless the
+    // threshold is above that.
+    p.threshold_warning = "e_max = 1 and threshold <= g dt: resting contacts bounce and gain g dt per bounce";
+  }
 
   p.wall_thickness = s.box2d.wall_thickness_over_d * d;
   p.wall_skin = p.units.length_si(b2_polygonRadius);
@@ -105,17 +116,25 @@ nlohmann::json Box2DPlan::to_json() const {
       {"micro_bounce_bound_formula", "g dt / (1 - e_max)"},
       {"below_bound", threshold_below_bound},
       {"set_on", "every fixture (Box2D mixes thresholds by min)"}};
-  if (threshold_below_bound)
-    threshold["warning"] = "threshold below the micro-bounce bound: resting contacts bounce forever at e g dt / (1 - e)";
+  if (!threshold_warning.empty()) threshold["warning"] = threshold_warning;
+  if (!std::isfinite(micro_bounce_bound))
+    threshold["note"] = "e_max = 1: no finite bound; Box2D applies e after the step's gravity, so every bounce "
+                        "faster than the threshold gains g dt";
   json restitution_behaviour = {
       {"rule", "e applies to the relative normal speed after the step's gravity; impacts slower than the threshold are inelastic"},
       {"e_eff_pre_step", "e (1 + g dt / v_in)"},
       {"g_dt_m_s", gravity * h_s}};
+  json pp_json = {{"mu", mu_pp}, {"restitution", e_pp.e}, {"restitution_source", e_pp.source}};
+  if (e_pp.e_d_max_pair > 0)
+    pp_json["paper_law_e_range"] = {{"d_min_pair", e_pp.e_d_min_pair}, {"d_max_pair", e_pp.e_d_max_pair},
+                                    {"note", "Box2D uses the mean pair's e for every pair"}};
   return {
       {"contact_model", kBox2DContactModel},
       {"contact_model_description", kBox2DContactModelDescription},
-      {"library", "Box2D " + std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." +
-                      std::to_string(b2_version.revision) + " (system libbox2d)"},
+      // The installed package is libbox2d 2.4.1 (Debian 2.4.1-3); its b2_version reads 2.4.0. Both are reported.
+      {"library", "Box2D 2.4.1 (system libbox2d)"},
+      {"b2_version", std::to_string(b2_version.major) + "." + std::to_string(b2_version.minor) + "." +
+                         std::to_string(b2_version.revision)},
       {"units",
        {{"length_unit_m", u.length_m},
         {"time_unit_s", UnitScale::time_s},
@@ -131,7 +150,7 @@ nlohmann::json Box2DPlan::to_json() const {
       {"iterations", {{"velocity", velocity_iterations}, {"position", position_iterations}}},
       {"gravity_m_s2", gravity},
       {"materials",
-       {{"particle_particle", {{"mu", mu_pp}, {"restitution", e_pp.e}, {"restitution_source", e_pp.source}}},
+       {{"particle_particle", pp_json},
         {"particle_wall", has_walls ? json{{"mu", mu_pw}, {"restitution", e_pw.e}, {"restitution_source", e_pw.source}}
                                     : json("no walls")},
         {"box2d", materials.to_json()}}},

@@ -17,6 +17,9 @@ namespace shaker::box2d {
 struct PairRestitution {
   double e = 0;
   std::string source;  ///< the spec field, or how it was derived from k_n, nu_n
+  /// When derived: the linear law's e for the d_min and d_max pairs. A constant dashpot gives
+  /// heavier pairs a higher e; Box2D has one e per pair type, so the spread is reported, not modelled.
+  double e_d_min_pair = 0, e_d_max_pair = 0;
 };
 
 struct Box2DPlan {
@@ -45,6 +48,7 @@ struct Box2DPlan {
   std::string threshold_source;
   double micro_bounce_bound = 0;     ///< m/s, g h / (1 - e_max); infinite for e_max = 1 with gravity
   bool threshold_below_bound = false;
+  std::string threshold_warning;     ///< non-empty when resting contacts would not come to rest
 
   double wall_thickness = 0;  ///< m
   double wall_skin = 0;       ///< m: Box2D's polygon radius; the boxes are shrunk by it (see container_body.h)

@@ -19,6 +19,10 @@
 #include "scene/packing.h"
 #include "util/spec_error.h"
 
+#ifdef SHAKER_HAVE_OPENMP
+#include <omp.h>
+#endif
+
 namespace shaker {
 namespace native {
 namespace {
@@ -46,6 +50,8 @@ class NativeBackend final : public Backend {
   void compute_forces();
   template <NormalRole N, TangentialRole T>
   void dispatch_clamp_record();
+  template <NormalRole N, TangentialRole T, bool Clamp, bool Record>
+  void force_step();
 
   Scene scene_;
   ResolvedContact law_;
@@ -61,6 +67,9 @@ class NativeBackend final : public Backend {
   bool rotation_ = true;        ///< false when nothing can apply a torque
   bool record_ = false;
   int threads_ = 1;
+  std::vector<std::vector<double>> buffers_;   ///< per-thread force buffers (threads > 1)
+  std::vector<WallLoads> thread_loads_;
+  std::vector<std::size_t> row_split_;
   double t_ = 0;
   long steps_ = 0;
   long contacts_ = 0;
@@ -73,7 +82,10 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
       plan_(plan_time_step(s, law_)),
       motion_(s.vibration),
       nl_(s.native.skin_over_d * s.particles.d_mean(), false),
-      threads_(std::max(1, threads)) {
+      threads_(std::clamp(threads, 1, 64)) {
+#ifndef SHAKER_HAVE_OPENMP
+  threads_ = 1;  // built without OpenMP: recorded as 1 in active()
+#endif
   // Leave out what the scene does not need: no history without friction, no rotation without torque.
   tangential_ = law_.model.tangential;
   if (law_.pp.mu == 0 && (law_.pw.mu == 0 || !s.container.present)) tangential_ = TangentialRole::None;
@@ -109,20 +121,83 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   limits_.ke_factor = s.native.ke_blowup_factor;
   limits_.dt = plan_.dt;
   limits_.energy_scale = ke0 + 0.5 * mass * aw * aw + mass * s.gravity * std::max(top, s.particles.d_mean());
+  if (threads_ > 1) {
+    buffers_.assign(static_cast<std::size_t>(threads_), std::vector<double>(3 * n, 0.0));
+    thread_loads_.assign(static_cast<std::size_t>(threads_), WallLoads{});
+  }
   nl_.build(p_.x, p_.y, p_.r);
   compute_forces();  // forces at t = 0 for the first half kick
 }
 
+template <NormalRole N, TangentialRole T, bool Clamp, bool Record>
+void NativeBackend::force_step() {
+  const std::size_t n = p_.size();
+  const double dt = plan_.dt, g = scene_.gravity;
+  double* fx = p_.fx.data();
+  double* fy = p_.fy.data();
+  double* tq = p_.tq.data();
+  const double* m = p_.m.data();
+  if (threads_ == 1) {
+    for (std::size_t i = 0; i < n; ++i) fx[i] = 0, fy[i] = -g * m[i], tq[i] = 0;
+    contacts_ = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {fx, fy, tq});
+    contacts_ += wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, 0, n, loads_);
+    return;
+  }
+#ifdef SHAKER_HAVE_OPENMP
+  // Deterministic for a given thread count: thread t owns a fixed block of rows (balanced by list
+  // entries) and its own force buffer; buffers are summed in thread order, never atomically.
+  const int nt = threads_;
+  const auto& start = nl_.row_start();
+  std::vector<std::size_t>& rows = row_split_;
+  rows.assign(static_cast<std::size_t>(nt) + 1, n);
+  rows[0] = 0;
+  for (int t = 1; t < nt; ++t) {
+    std::int32_t target = static_cast<std::int32_t>(static_cast<double>(start[n]) * t / nt);
+    rows[t] = static_cast<std::size_t>(std::lower_bound(start.begin(), start.end() - 1, target) - start.begin());
+  }
+  long pair_contacts[64] = {0}, wall_contacts[64] = {0};
+  WallLoads* local = thread_loads_.data();
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    ForceBuffer buf{fx, fy, tq};
+    if (t == 0) {
+      for (std::size_t i = 0; i < n; ++i) fx[i] = 0, fy[i] = -g * m[i], tq[i] = 0;
+    } else {
+      auto& b = buffers_[static_cast<std::size_t>(t)];
+      std::fill(b.begin(), b.end(), 0.0);
+      buf = {b.data(), b.data() + n, b.data() + 2 * n};
+    }
+    pair_contacts[t] = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, rows[t], rows[t + 1], buf);
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      for (int u = 1; u < nt; ++u) {
+        const double* b = buffers_[static_cast<std::size_t>(u)].data();
+        fx[i] += b[i], fy[i] += b[n + i], tq[i] += b[2 * n + i];
+      }
+    // Walls: per particle, no conflicts; loads summed per thread, then in thread order.
+    local[t].clear();
+    const std::size_t chunk = (n + static_cast<std::size_t>(nt) - 1) / static_cast<std::size_t>(nt);
+    const std::size_t w0 = std::min(n, chunk * static_cast<std::size_t>(t)), w1 = std::min(n, w0 + chunk);
+    wall_contacts[t] = wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, w0, w1, local[t]);
+  }
+  contacts_ = 0;
+  for (int t = 0; t < nt; ++t) {
+    contacts_ += pair_contacts[t] + wall_contacts[t];
+    if constexpr (Record)
+      for (int w = 0; w < 3; ++w) {
+        loads_.wall[w].fx += local[t].wall[w].fx, loads_.wall[w].fy += local[t].wall[w].fy;
+        loads_.wall[w].contacts += local[t].wall[w].contacts, loads_.wall[w].onsets += local[t].wall[w].onsets;
+      }
+  }
+#endif
+}
+
 template <NormalRole N, TangentialRole T>
 void NativeBackend::dispatch_clamp_record() {
-  double dt = plan_.dt, gr = scene_.gravity;
-  if (law_.clamp) {
-    if (record_) force_pass<N, T, true, true>(p_, nl_, law_.pp, law_.pw, g_, wc_, dt, gr, loads_, contacts_);
-    else force_pass<N, T, true, false>(p_, nl_, law_.pp, law_.pw, g_, wc_, dt, gr, loads_, contacts_);
-  } else {
-    if (record_) force_pass<N, T, false, true>(p_, nl_, law_.pp, law_.pw, g_, wc_, dt, gr, loads_, contacts_);
-    else force_pass<N, T, false, false>(p_, nl_, law_.pp, law_.pw, g_, wc_, dt, gr, loads_, contacts_);
-  }
+  if (law_.clamp) record_ ? force_step<N, T, true, true>() : force_step<N, T, true, false>();
+  else record_ ? force_step<N, T, false, true>() : force_step<N, T, false, false>();
 }
 
 void NativeBackend::compute_forces() {
@@ -166,25 +241,27 @@ void NativeBackend::step() {
   const double* __restrict tq = p_.tq.data();
   const double* __restrict im = p_.inv_m.data();
   const double* __restrict iI = p_.inv_I.data();
-  // Kick (half step) and drift.
+  // Kick (half step) and drift; elementwise, so threads cannot change the result.
+  const int nt = threads_;
+  (void)nt;
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1)
   for (std::size_t i = 0; i < n; ++i) {
     vx[i] += h * fx[i] * im[i];
     vy[i] += h * fy[i] * im[i];
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];
+    if (rotation_) w[i] += h * tq[i] * iI[i];
   }
-  if (rotation_)
-    for (std::size_t i = 0; i < n; ++i) w[i] += h * tq[i] * iI[i];
   t_ = static_cast<double>(++steps_) * dt;  // from the step count: no accumulated round-off
   if (nl_.needs_rebuild(p_.x, p_.y)) nl_.build(p_.x, p_.y, p_.r);
   compute_forces();
   // Second half kick with the new forces.
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1)
   for (std::size_t i = 0; i < n; ++i) {
     vx[i] += h * fx[i] * im[i];
     vy[i] += h * fy[i] * im[i];
+    if (rotation_) w[i] += h * tq[i] * iI[i];
   }
-  if (rotation_)
-    for (std::size_t i = 0; i < n; ++i) w[i] += h * tq[i] * iI[i];
   if (steps_ % scene_.native.guard_interval == 0) {
     if (auto f = check_guards(p_, nl_, g_, limits_, steps_)) failure_ = f;
   }
@@ -262,8 +339,14 @@ std::vector<std::string> native_ignored_fields(const Scene& scene) {
   std::vector<std::string> out;
   for (const auto& leaf : scene.leaves) {
     bool box2d = leaf.rfind("/box2d", 0) == 0;
-    bool k_t = leaf.size() > 4 && leaf.compare(leaf.size() - 4, 4, "/k_t") == 0 && leaf.rfind("/materials", 0) == 0;
-    if (box2d || (k_t && !spring)) out.push_back(leaf);
+    auto ends = [&](const char* suffix) {
+      std::string sfx(suffix);
+      return leaf.rfind("/materials", 0) == 0 && leaf.size() > sfx.size() &&
+             leaf.compare(leaf.size() - sfx.size(), sfx.size(), sfx) == 0;
+    };
+    bool unused_spring = ends("/k_t") && !spring;
+    bool unused_mu = ends("/mu") && m.tangential == TangentialRole::None;
+    if (box2d || unused_spring || unused_mu) out.push_back(leaf);
   }
   return out;
 }

@@ -41,7 +41,7 @@ void ConvectionCells::begin(const RunContext& ctx) {
 
 void ConvectionCells::make_grid(const Frame& f) {
   const double d = ctx_.d_mean;
-  double top = std::max(ctx_.settled_height, p95_top(f));
+  double top = ctx_.settled_height;
   const ParticleState& s = *f.state;
   for (std::size_t i = 0; i < s.size(); ++i)
     if (std::isfinite(s.y[i])) top = std::max(top, s.y[i] - f.container.y + 0.5 * s.d[i]);

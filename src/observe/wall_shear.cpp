@@ -23,6 +23,7 @@ void WallShear::begin(const RunContext& ctx) {
   win_imp_.assign(cycles_ * kBedWindows, 0.0);
   bin_win_.assign(static_cast<std::size_t>(bins_) * kBedWindows, 0.0);
   down_.assign(cycles_, 0.0), up_.assign(cycles_, 0.0), net_.assign(cycles_, 0.0);
+  left_.assign(cycles_, 0.0), right_.assign(cycles_, 0.0);
   steps_seen_.assign(cycles_, 0);
 }
 
@@ -39,6 +40,7 @@ void WallShear::on_step(const StepSample& s) {
   const double dt = ctx_.dt;
   (ft < 0 ? down_[c] : up_[c]) += std::abs(ft) * dt;
   net_[c] += ft * dt;
+  left_[c] += l[Wall::Left].fy * dt, right_[c] += l[Wall::Right].fy * dt;
   const int w = static_cast<int>(motion_.window());
   win_steps_[c * kBedWindows + w] += 1;
   win_imp_[c * kBedWindows + w] += ft * dt;
@@ -77,6 +79,8 @@ nlohmann::json WallShear::finish() {
   const Estimate up = block_mean(series([&](long c) { return up_[c]; }));
   const Estimate ratio = block_ratio(series([&](long c) { return down_[c]; }), series([&](long c) { return up_[c]; }));
   const Estimate net = block_mean(series([&](long c) { return net_[c] / T; }));
+  const Estimate net_left = block_mean(series([&](long c) { return left_[c] / T; }));
+  const Estimate net_right = block_mean(series([&](long c) { return right_[c] / T; }));
   Estimate win_net[kBedWindows], win_deg[kBedWindows];
   for (int w = 0; w < kBedWindows; ++w) {
     win_net[w] = block_mean(series([&](long c) { return win_imp_[c * kBedWindows + w] / T; }));
@@ -107,6 +111,10 @@ nlohmann::json WallShear::finish() {
   j["net_tangential_N"] = num(net.value);
   j["net_over_Mg"] = num(Mg > 0 ? net.value / Mg : kNaN);
   j["net_ci95"] = interval_json(net);
+  j["net_left_N"] = num(net_left.value);
+  j["net_right_N"] = num(net_right.value);
+  j["ci95"]["net_left_N"] = interval_json(net_left);
+  j["ci95"]["net_right_N"] = interval_json(net_right);
   j["impulse_down_Ns"] = num(down.value);
   j["impulse_up_Ns"] = num(up.value);
   j["down_up_ratio"] = num(ratio.value);

@@ -43,6 +43,7 @@ class WallShear : public Observer {
   std::vector<double> win_steps_;        ///< [cycle][window] steps in the window
   std::vector<double> bin_win_;          ///< [bin][window] steps (all cycles)
   std::vector<double> down_, up_, net_;  ///< [cycle] impulses (N s)
+  std::vector<double> left_, right_;     ///< [cycle] net impulse of each side wall (N s)
   std::vector<double> win_imp_;          ///< [cycle][window] net impulse (N s)
   std::vector<long> steps_seen_;         ///< [cycle]
   std::string csv_;

@@ -11,6 +11,7 @@
 #include "contact/contact_law.h"
 #include "observe/observer.h"
 #include "report/atomic_write.h"
+#include "run/measure_loop.h"
 #include "run/progress.h"
 
 namespace shaker {
@@ -68,13 +69,6 @@ std::string state_hash(const ParticleState& s) {
   return out;
 }
 
-/// Frame schedule of one observer: the steps (0-based within the cycle) at which it wants a frame.
-std::vector<long> frame_steps(int per_cycle, long spc) {
-  std::vector<long> v;
-  for (int j = 0; j < per_cycle; ++j) v.push_back(static_cast<long>(std::floor(static_cast<double>(j) * spc / per_cycle)));
-  return v;
-}
-
 }  // namespace
 
 RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOptions& opt) {
@@ -87,7 +81,6 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
   std::filesystem::remove(opt.out_dir / "result.json");
 
   auto observers = make_observers(scene);
-  const bool want_loads = std::any_of(observers.begin(), observers.end(), [](auto& o) { return o->needs_wall_loads(); });
   const double dt = backend->dt();
   const bool vibrated = scene.vibration.active();
   const double period = vibrated ? 1.0 / scene.vibration.frequency : 0;
@@ -154,63 +147,13 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
   done += warm;
 
   // 3. Measurement with observers.
-  RunContext ctx;
-  ctx.scene = &scene;
-  ctx.dt = dt;
-  ctx.steps_per_cycle = spc;
-  ctx.period = period;
-  ctx.omega = vibrated ? 2 * std::numbers::pi * scene.vibration.frequency : 0;
-  ctx.amplitude = scene.vibration.amplitude;
-  ctx.particles = n;
-  ctx.d_mean = d;
-  ctx.width = scene.container.present ? scene.container.width : 0;
-  ctx.bed_mass = bed_mass;
-  ctx.gravity = scene.gravity;
-  ctx.mu_pw = resolve_contact(scene).pw.mu;
-  ctx.settled_height = settled_height;
-  ctx.measure_cycles = vibrated ? scene.run.measure_cycles : 0;
+  RunContext ctx = make_run_context(scene, *backend, spc, settled_height);
   for (auto& o : observers) o->begin(ctx);
-  backend->record_wall_loads(want_loads);
-
-  std::vector<std::vector<long>> schedules;
-  for (auto& o : observers) schedules.push_back(frame_steps(o->frames_per_cycle(), spc));
-  auto deliver_frames = [&](long cycle, long step_in_cycle, bool final_frame) {
-    bool read = false;
-    for (std::size_t k = 0; k < observers.size(); ++k) {
-      const auto& sch = schedules[k];
-      bool wants = final_frame ? !sch.empty() : std::binary_search(sch.begin(), sch.end(), step_in_cycle);
-      if (!wants) continue;
-      if (!read) backend->read_state(state), read = true;
-      Frame f;
-      f.cycle = cycle;
-      f.step_in_cycle = step_in_cycle;
-      f.t = backend->time();
-      f.phase = spc > 0 ? 2 * std::numbers::pi * static_cast<double>(step_in_cycle) / static_cast<double>(spc) : 0;
-      f.container = backend->container();
-      f.state = &state;
-      observers[k]->on_frame(f);
-    }
-  };
-
   if (vibrated) {
-    const long cycles = scene.run.measure_cycles;
-    for (long c = 0; c < cycles && !failed(); ++c) {
-      for (long k = 0; k < spc && !failed(); ++k) {
-        deliver_frames(c, k, false);
-        backend->step();
-        StepSample smp;
-        smp.cycle = c;
-        smp.step_in_cycle = k + 1;
-        smp.t = backend->time();
-        smp.phase = 2 * std::numbers::pi * static_cast<double>(k + 1) / static_cast<double>(spc);
-        if (smp.phase >= 2 * std::numbers::pi) smp.phase -= 2 * std::numbers::pi;
-        smp.container = backend->container();
-        smp.loads = want_loads ? &backend->wall_loads() : nullptr;
-        for (auto& o : observers) o->on_step(smp);
-      }
-      progress.update(done + (c + 1) * spc);
-    }
-    if (!failed()) deliver_frames(cycles, 0, true);
+    struct Tick { Progress* p; long done, spc; } tick{&progress, done, spc};
+    MeasureLoop loop(*backend, observers, spc);
+    loop.run(scene.run.measure_cycles, nullptr,
+             [](void* u, long c) { auto* t = static_cast<Tick*>(u); t->p->update(t->done + (c + 1) * t->spc); }, &tick);
   } else {
     for (long s = 0; s < measure && !failed(); ++s) {
       backend->step();

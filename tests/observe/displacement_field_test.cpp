@@ -43,7 +43,7 @@ TEST(ObserveDisplacementField, UniformTranslationIsMeasuredInTheContainerFrame) 
   EXPECT_GT(filled, 25 * 12);
   // CSV: a header and one row per bin.
   ASSERT_EQ(obs.files().size(), 1u);
-  const std::string& csv = obs.files()[0].second;
+  const std::string csv = obs.files()[0].second;
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "ix,iy,x_m,y_m,n,dx_m,dy_m,se_dx_m,se_dy_m");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + j["nx"].get<long>() * j["ny"].get<long>());
 }

@@ -43,6 +43,8 @@ TEST(ObserveWallShear, PrescribedForceSeriesGivesProfileImpulsesWindowsAndNet) {
   EXPECT_NEAR(j["down_up_ratio"].get<double>(), 38 / 8.4, 1e-9);
   EXPECT_NEAR(j["net_tangential_N"].get<double>(), (8.4 - 38) * Mg * dt / T, tol);
   EXPECT_NEAR(j["net_over_Mg"].get<double>(), -29.6 / 720, 1e-9);
+  EXPECT_NEAR(j["net_left_N"].get<double>(), 0.6 * j["net_tangential_N"].get<double>(), tol);
+  EXPECT_NEAR(j["net_right_N"].get<double>(), 0.4 * j["net_tangential_N"].get<double>(), tol);
   // Window split, detected from floor contact and the bed's momentum.
   EXPECT_NEAR(j["net_by_window"]["flight"].get<double>(), 8.4 / 720 * Mg, tol);
   EXPECT_NEAR(j["net_by_window"]["impact"].get<double>(), -10.0 / 720 * Mg, tol);
