@@ -44,7 +44,8 @@ std::unique_ptr<b2World> make_world(const Box2DPlan& plan) {
   // moving kinematic container re-wakes every island anyway (shared notes, section 3).
   world->SetAllowSleeping(false);
   world->SetWarmStarting(true);
-  // CCD on (Box2D's default): disc-container TOI is cheap and never needed tunnelling fixes otherwise.
+  // CCD on (Box2D's default): disc-container TOI is cheap (notes: 1 event in 72000 steps at Gamma 1.61)
+  // and bounds the penetration of fast particle-wall impacts.
   world->SetContinuousPhysics(true);
   world->SetSubStepping(false);
   return world;

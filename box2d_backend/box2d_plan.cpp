@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include <box2d/b2_common.h>
 
@@ -41,7 +40,7 @@ Box2DPlan plan_box2d(const Scene& s) {
     p.dt = s.box2d.static_dt;
     p.dt_source = "box2d.static_dt (the container does not vibrate)";
   }
-  p.h = static_cast<float>(p.dt);
+  p.h = static_cast<float>(p.units.time(p.dt));
   p.velocity_iterations = s.box2d.velocity_iterations;
   p.position_iterations = s.box2d.position_iterations;
   p.gravity = s.gravity;

@@ -22,9 +22,10 @@ struct UnitScale {
   static constexpr double time_s = 1;  ///< seconds per Box2D time unit
 
   // SI -> Box2D (returned in double; the caller narrows to float at the Box2D call).
+  double time(double seconds) const { return seconds / time_s; }
   double length(double metres) const { return metres / length_m; }
-  double velocity(double m_per_s) const { return m_per_s / length_m; }
-  double acceleration(double m_per_s2) const { return m_per_s2 / length_m; }
+  double velocity(double m_per_s) const { return m_per_s * time_s / length_m; }
+  double acceleration(double m_per_s2) const { return m_per_s2 * time_s * time_s / length_m; }
   double mass(double kg) const { return kg / mass_kg; }
   double angular_velocity(double rad_per_s) const { return rad_per_s * time_s; }
   double inertia(double kg_m2) const { return kg_m2 / (mass_kg * length_m * length_m); }
@@ -37,11 +38,11 @@ struct UnitScale {
 
   // Box2D -> SI.
   double length_si(double units) const { return units * length_m; }
-  double velocity_si(double units) const { return units * length_m; }
+  double velocity_si(double units) const { return units * length_m / time_s; }
   double angular_velocity_si(double units) const { return units / time_s; }
-  double impulse_si(double units) const { return units * mass_kg * length_m; }  ///< N s
-  /// Mean force (N) of an impulse (Box2D units) delivered over a step of h seconds.
-  double force_si(double impulse_units, double h_s) const { return impulse_si(impulse_units) / h_s; }
+  double impulse_si(double units) const { return units * mass_kg * length_m / time_s; }  ///< N s
+  /// Mean force (N) of an impulse (Box2D units) delivered over a step of h Box2D time units.
+  double force_si(double impulse_units, double h_units) const { return impulse_si(impulse_units) / (h_units * time_s); }
 };
 
 }  // namespace shaker::box2d

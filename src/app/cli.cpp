@@ -51,6 +51,11 @@ int cli_main(int argc, char** argv) {
   bench_cmd->add_flag("--json", bench.json, "Print the figures as JSON");
 
 
+  ReportArgs report;
+  auto* report_cmd = app.add_subcommand("report", "Merge finished runs into an HTML/Markdown/CSV comparison report");
+  report_cmd->add_option("dirs", report.dirs, "Run or sweep directories (searched for result.json)")->required();
+  report_cmd->add_option("--out", report.out, "Report directory")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -61,6 +66,7 @@ int cli_main(int argc, char** argv) {
     if (*run_cmd) return command_run(run);
     if (*val_cmd) return command_validate(val);
     if (*bench_cmd) return command_bench(bench);
+    if (*report_cmd) return command_report(report);
   } catch (const SpecError& e) {
     std::cerr << "shaker: error: " << e.what() << "\n";
     return kExitBadInput;

@@ -26,7 +26,13 @@ struct BenchArgs {
   bool json = false;
 };
 
+struct ReportArgs {
+  std::vector<std::string> dirs;
+  std::string out;
+};
+
 int command_run(const RunArgs&);
+int command_report(const ReportArgs&);
 int command_validate(const ValidateArgs&);
 int command_bench(const BenchArgs&);
 

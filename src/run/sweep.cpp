@@ -66,6 +66,16 @@ std::vector<SweepPoint> expand_sweep(const json& spec, const std::string& backen
     for (auto it = sw.begin(); it != sw.end(); ++it) {
       Axis a;
       a.key = it.key();
+      if (a.key.rfind("cases", 0) == 0) {
+        // Zipped axis: each case is an object of dotted path -> value, applied together.
+        a.short_name = "case";
+        a.values = axis_values(it.value(), "/sweep/cases");
+        for (std::size_t k = 0; k < a.values.size(); ++k)
+          if (!a.values[k].is_object() || a.values[k].empty())
+            throw SpecError("/sweep/cases/" + std::to_string(k), "expected an object of field -> value");
+        axes.push_back(a);
+        continue;
+      }
       a.short_name = a.key.substr(a.key.rfind('.') + 1);
       a.values = axis_values(it.value(), "/sweep/" + it.key());
       axes.push_back(a);
@@ -105,6 +115,16 @@ std::vector<SweepPoint> expand_sweep(const json& spec, const std::string& backen
     id << num;
     for (std::size_t k = 0; k < axes.size(); ++k) {
       const json& v = axes[k].values[pick[k]];
+      if (axes[k].key.rfind("cases", 0) == 0) {
+        std::string label;
+        for (auto c = v.begin(); c != v.end(); ++c) {
+          p.values[c.key()] = c.value();
+          apply_override(p.spec, c.key() + "=" + c.value().dump());
+          label += (label.empty() ? "" : ",") + c.key().substr(c.key().rfind('.') + 1) + "=" + value_text(c.value());
+        }
+        id << "_" << label;
+        continue;
+      }
       p.values[axes[k].key] = v;
       apply_override(p.spec, axes[k].key + "=" + v.dump());
       id << "_" << (axes[k].key == "seed" ? "s" : axes[k].key == "backend" || axes[k].key == "contact_model"

@@ -4,6 +4,7 @@
 // independent scene with a stable id and its own run directory.
 //
 //   "sweep": { "vibration.amplitude_over_d": [0.5, 1.0], "container.width_over_d": {"from": 50, "to": 100, "step": 25} },
+//   "sweep": { "cases": [ {"container.width_over_d": 50, "particles.bed_depth_over_d": 10}, ... ] }  (zipped; any key starting with "cases")
 //   "backends": ["native", "box2d"], "contact_models": ["paper_linear", "frictionless"], "seeds": [1, 2, 3]
 
 #include <string>

@@ -86,8 +86,8 @@ TEST(Box2DUnits, SingleBounceIsTheSameInEveryLengthUnit) {
               << max_dy_after << " m\n";
     EXPECT_LE(dv_in, 1e-6 * v_in);
     EXPECT_LE(dv_out, 1e-6 * v_in);
-    // Slop and TOI target are per length unit: at 0.5 mm the impact overlap (v_in dt = 7.4 um)
-    // exceeds 1.25 slop and CCD moves the disc back to the time of impact; at 1 and 2 mm it does not.
+    // Slop and the CCD target are per length unit (2.5 / 5 / 10 um): the impact overlap (< v_in dt
+    // = 7.4 um) exceeded them at 0.5 mm only, so position correction / CCD moved the disc there.
     // That decides where inside the impact step the disc is put, never the rebound velocity:
     // positions differ by less than one step of travel (measured 4.2 um at 0.5 mm, 0 at 2 mm).
     EXPECT_LT(max_dy_after, v_in * ref.h);
