@@ -19,6 +19,11 @@ class NeighbourList {
   /// True when some particle moved more than skin/2 since the last build.
   bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const;
 
+  /// Positions at the last build, and the squared displacement (skin/2)^2 that forces a rebuild.
+  const double* x_ref() const { return x_ref_.data(); }
+  const double* y_ref() const { return y_ref_.data(); }
+  double rebuild_threshold2() const { return 0.25 * skin_ * skin_; }
+
   std::size_t pair_count() const { return j_.size(); }
   const std::vector<std::int32_t>& row_start() const { return start_; }  ///< size N+1
   const std::vector<std::int32_t>& partner() const { return j_; }
