@@ -159,12 +159,13 @@ class Box2DBackend final : public Backend {
   Box2DPlan plan_;
   ContainerMotion motion_;
   FailureCheck check_;
+  // The listeners are declared before the world so that they outlive it.
+  WallLoadRecorder recorder_;
+  ContactListener listener_;
+  b2ContactListener no_listener_;
   std::unique_ptr<b2World> world_;
   ContainerBody container_;
   ParticleBodies particles_;
-  ContactListener listener_;
-  b2ContactListener no_listener_;
-  WallLoadRecorder recorder_;
   bool recording_ = false;
   WallLoads loads_;
   std::optional<NumericalFailure> failure_;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "box2d_backend/box2d_backend.h"
+#include "run/sweep.h"
 #include "scene/scene_json.h"
 #include "support/test_support.h"
 
@@ -110,23 +111,23 @@ namespace shaker {
 namespace {
 
 TEST(Box2DFields, ExperimentSpecsArePartitioned) {
-  // Every single-scene spec shipped in experiments/ (sweep files need expansion first and are skipped).
+  // Every point of every spec shipped in experiments/ (sweeps expanded), run on Box2D.
   const auto dir = test::source_dir() / "experiments";
-  int checked = 0, skipped = 0;
+  int specs = 0, points = 0;
   if (std::filesystem::exists(dir)) {
     for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
       if (entry.path().extension() != ".json") continue;
-      try {
-        Scene s = parse_scene(load_json_file(entry.path().string()));
-        SCOPED_TRACE(entry.path().string());
-        expect_partition(s);
-        ++checked;
-      } catch (const std::exception&) {
-        ++skipped;
+      SCOPED_TRACE(entry.path().string());
+      json spec = load_json_file(entry.path().string());
+      ++specs;
+      for (SweepPoint& p : expand_sweep(spec, "")) {
+        p.spec["backend"] = "box2d";
+        expect_partition(parse_scene(p.spec));
+        ++points;
       }
     }
   }
-  std::cout << "[measured] experiments/: " << checked << " specs partitioned, " << skipped << " not single scenes\n";
+  std::cout << "[measured] experiments/: " << specs << " specs, " << points << " points partitioned\n";
 }
 
 }  // namespace
