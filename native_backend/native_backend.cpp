@@ -12,6 +12,7 @@
 
 #include "contact/contact_law.h"
 #include "native_backend/force_pass.h"
+#include "native_backend/integrator.h"
 #include "native_backend/neighbour_list.h"
 #include "native_backend/particle_arrays.h"
 #include "native_backend/runtime_guard.h"
@@ -241,48 +242,38 @@ void NativeBackend::step() {
   const double* __restrict tq = p_.tq.data();
   const double* __restrict im = p_.inv_m.data();
   const double* __restrict iI = p_.inv_I.data();
-  // Kick (half step) and drift, tracking the largest displacement since the last list build (the
-  // rebuild test costs no extra pass). Elementwise, so threads cannot change the result.
-  const double* __restrict xr = nl_.x_ref();
-  const double* __restrict yr = nl_.y_ref();
-  const bool rot = rotation_;
-  auto kick_drift = [&](std::size_t i0, std::size_t i1) {
-    double moved = 0;
-    for (std::size_t i = i0; i < i1; ++i) {
-      vx[i] += h * fx[i] * im[i];
-      vy[i] += h * fy[i] * im[i];
-      x[i] += dt * vx[i];
-      y[i] += dt * vy[i];
-      if (rot) w[i] += h * tq[i] * iI[i];
-      const double dx = x[i] - xr[i], dy = y[i] - yr[i];
-      moved = std::max(moved, dx * dx + dy * dy);
-    }
-    return moved;
-  };
-  auto kick = [&](std::size_t i0, std::size_t i1) {
-    for (std::size_t i = i0; i < i1; ++i) {
-      vx[i] += h * fx[i] * im[i];
-      vy[i] += h * fy[i] * im[i];
-      if (rot) w[i] += h * tq[i] * iI[i];
-    }
-  };
+  // Kick (half step) and drift, with the neighbour-list rebuild test in the same sweep.
+  // Elementwise, so threads cannot change the result.
+  const double* xr = nl_.x_ref();
+  const double* yr = nl_.y_ref();
+  const double lim2 = nl_.rebuild_threshold2();
   const int nt = threads_;
-  double moved = 0;
-  if (nt == 1) {
-    moved = kick_drift(0, n);  // no OpenMP runtime call at all on one thread
+  bool moved = false;
+  if (nt == 1) {  // no OpenMP runtime call at all on one thread
+    moved = kick_drift(0, n, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2);
+    if (rotation_) kick_rotation(0, n, h, w, tq, iI);
   } else {
-#pragma omp parallel for schedule(static) num_threads(nt) reduction(max : moved)
-    for (int t = 0; t < nt; ++t) moved = std::max(moved, kick_drift(n * t / nt, n * (t + 1) / nt));
+#pragma omp parallel for schedule(static) num_threads(nt) reduction(|| : moved)
+    for (int t = 0; t < nt; ++t) {
+      std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+      moved = kick_drift(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2) || moved;
+      if (rotation_) kick_rotation(i0, i1, h, w, tq, iI);
+    }
   }
   t_ = static_cast<double>(++steps_) * dt;  // from the step count: no accumulated round-off
-  if (moved > nl_.rebuild_threshold2()) nl_.build(p_.x, p_.y, p_.r);
+  if (moved) nl_.build(p_.x, p_.y, p_.r);
   compute_forces();
   // Second half kick with the new forces.
   if (nt == 1) {
-    kick(0, n);
+    kick(0, n, h, vx, vy, fx, fy, im);
+    if (rotation_) kick_rotation(0, n, h, w, tq, iI);
   } else {
 #pragma omp parallel for schedule(static) num_threads(nt)
-    for (int t = 0; t < nt; ++t) kick(n * t / nt, n * (t + 1) / nt);
+    for (int t = 0; t < nt; ++t) {
+      std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
+      kick(i0, i1, h, vx, vy, fx, fy, im);
+      if (rotation_) kick_rotation(i0, i1, h, w, tq, iI);
+    }
   }
   if (steps_ % scene_.native.guard_interval == 0) {
     if (auto f = check_guards(p_, nl_, g_, limits_, steps_)) failure_ = f;
