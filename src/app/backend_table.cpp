@@ -9,9 +9,9 @@ namespace shaker {
 const std::vector<BackendEntry>& backend_table() {
   static const std::vector<BackendEntry> table = {
       {"native", "soft-sphere DEM: the paper's contact model and the other models of the table",
-       create_native_backend, describe_native, native_ignored_fields},
+       create_native_backend, describe_native, native_ignored_fields, native_used_fields},
       {"box2d", "Box2D 2.4.1: rigid circles, impulse-based contacts, kinematic container",
-       create_box2d_backend, describe_box2d, box2d_ignored_fields},
+       create_box2d_backend, describe_box2d, box2d_ignored_fields, box2d_used_fields},
   };
   return table;
 }

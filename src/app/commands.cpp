@@ -101,7 +101,18 @@ int command_run(const RunArgs& a) {
         continue;
       }
       try {
-        RunOutcome r = run_scene(scenes[i], find_backend(scenes[i].backend, "/backend"), opt);
+        const BackendEntry& entry = find_backend(scenes[i].backend, "/backend");
+        if (!a.quiet) {
+          auto ignored = entry.ignored_fields(scenes[i]);
+          if (!ignored.empty()) {
+            std::lock_guard<std::mutex> lock(print);
+            std::cerr << "warning: " << p.id << ": the " << entry.name << " backend ignores " << ignored.size()
+                      << " field(s) of the spec:";
+            for (const auto& f : ignored) std::cerr << " " << f;
+            std::cerr << " (listed in result.json ignored_fields)\n";
+          }
+        }
+        RunOutcome r = run_scene(scenes[i], entry, opt);
         std::lock_guard<std::mutex> lock(print);
         std::cout << summarize_result(sweep ? p.id : opt.out_dir.string(), r.result) << std::flush;
         if (r.exit_code > worst) worst = r.exit_code;

@@ -64,8 +64,10 @@ struct BackendEntry {
   std::unique_ptr<Backend> (*create)(const Scene&, int threads);
   /// Effective settings and derived values this backend would use (printed by validate).
   nlohmann::json (*describe)(const Scene&);
-  /// JSON pointers of the spec's leaves this backend does not use.
+  /// JSON pointers of the spec's leaves this backend does not use (reported, never dropped silently).
   std::vector<std::string> (*ignored_fields)(const Scene&);
+  /// JSON pointers of the spec's leaves this backend uses; with ignored_fields a partition of the leaves.
+  std::vector<std::string> (*used_fields)(const Scene&);
 };
 
 }  // namespace shaker

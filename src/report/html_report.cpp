@@ -1,0 +1,114 @@
+#include "report/html_report.h"
+
+namespace shaker::report {
+
+namespace {
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+/// Replaces paired `mark` with <tag>...</tag> (an unpaired mark stays as text).
+std::string pairs(const std::string& s, const std::string& mark, const std::string& tag) {
+  std::string out;
+  std::size_t i = 0;
+  while (true) {
+    auto a = s.find(mark, i);
+    if (a == std::string::npos) break;
+    auto b = s.find(mark, a + mark.size());
+    if (b == std::string::npos) break;
+    out += s.substr(i, a - i) + "<" + tag + ">" + s.substr(a + mark.size(), b - a - mark.size()) + "</" + tag + ">";
+    i = b + mark.size();
+  }
+  return out + s.substr(i);
+}
+
+const char* kStyle = R"(
+body { font-family: system-ui, sans-serif; margin: 1.5em auto; max-width: 1400px; padding: 0 1em; color: #222; }
+h1, h2, h3 { color: #123; }
+table { border-collapse: collapse; margin: 0.5em 0 1.5em; font-size: 0.85em; }
+th, td { border: 1px solid #bbb; padding: 0.25em 0.5em; vertical-align: top; text-align: left; }
+th { background: #eef2f5; }
+caption { caption-side: top; text-align: left; font-style: italic; padding: 0.3em 0; }
+code { background: #f3f3f3; padding: 0 0.2em; }
+.panels { display: flex; flex-wrap: wrap; gap: 1em; align-items: flex-start; }
+.panel { border: 1px solid #ddd; padding: 0.3em; }
+.panel svg { max-width: 100%; height: auto; }
+.skipped { color: #a40; font-style: italic; }
+.note { color: #555; }
+)";
+
+}  // namespace
+
+std::string html_inline(const std::string& s) { return pairs(pairs(escape(s), "**", "strong"), "`", "code"); }
+
+std::string html_table(const Table& t) {
+  std::string h = "<table>\n";
+  if (!t.caption.empty()) h += "<caption>" + html_inline(t.caption) + "</caption>\n";
+  h += "<tr>";
+  for (const auto& c : t.header) h += "<th>" + html_inline(c) + "</th>";
+  h += "</tr>\n";
+  for (const auto& r : t.rows) {
+    h += "<tr>";
+    for (std::size_t i = 0; i < t.header.size(); ++i) h += "<td>" + html_inline(i < r.size() ? r[i] : "") + "</td>";
+    h += "</tr>\n";
+  }
+  return h + "</table>\n";
+}
+
+std::string html_report(const ReportContent& rc) {
+  std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>shaker report</title>\n<style>";
+  h += kStyle;
+  h += "</style>\n</head>\n<body>\n<h1>shaker report</h1>\n";
+  for (const auto& s : rc.summary) h += "<p>" + html_inline(s) + "</p>\n";
+  h += "<p class=\"note\">" + html_inline(rc.plots_note) + "</p>\n";
+  h += "<p>Sections: <a href=\"#configurations\">configurations</a> · <a href=\"#points\">scene points</a> · "
+       "<a href=\"#contact-models\">contact-model table</a> · <a href=\"#claims\">claims</a>";
+  for (const auto& f : rc.figures) h += " · <a href=\"#" + f.id + "\">" + html_inline(f.title.substr(0, f.title.find(':'))) + "</a>";
+  h += " · <a href=\"#inputs\">inputs</a></p>\n";
+
+  h += "<h2 id=\"configurations\">Configurations</h2>\n" + html_table(rc.configurations);
+  h += "<h2 id=\"points\">Scene points</h2>\n" + html_table(rc.points);
+  h += "<h2 id=\"contact-models\">Contact-model headline table</h2>\n<p>" + html_inline(rc.contact_model_note) +
+       " Data: <code>contact_models.csv</code>.</p>\n";
+  for (const auto& t : rc.contact_model) h += html_table(t);
+  h += "<h2 id=\"claims\">Claims</h2>\n<p>" + html_inline(rc.claims_note) + "</p>\n";
+  if (rc.claims_defined) h += html_table(rc.claims);
+
+  for (const auto& f : rc.figures) {
+    h += "<h2 id=\"" + f.id + "\">" + html_inline(f.title) + "</h2>\n";
+    if (!f.empty_reason.empty()) h += "<p class=\"skipped\">" + html_inline(f.empty_reason) + "</p>\n";
+    if (!f.panels.empty()) {
+      h += "<div class=\"panels\">\n";
+      for (const auto& p : f.panels) {
+        h += "<div class=\"panel\">";
+        if (!p.svg.empty()) h += p.svg;
+        else h += "<p>" + html_inline(p.title) + "</p><p class=\"skipped\">plot skipped: " + html_inline(p.skipped) + "</p>";
+        h += "</div>\n";
+      }
+      h += "</div>\n";
+    }
+    if (f.empty_reason.empty() && !f.caption.empty()) h += "<p class=\"note\">" + html_inline(f.caption) + "</p>\n";
+    if (!f.csv_files.empty()) {
+      h += "<p class=\"note\">Data:";
+      for (const auto& c : f.csv_files) h += " <code>" + html_inline(c) + "</code>";
+      h += "</p>\n";
+    }
+    for (const auto& t : f.tables) h += html_table(t);
+  }
+  h += "<h2 id=\"inputs\">Inputs</h2>\n" + html_table(rc.inputs);
+  h += "<h2>Skipped</h2>\n" + (rc.skipped.rows.empty() ? std::string("<p>None.</p>\n") : html_table(rc.skipped));
+  return h + "</body>\n</html>\n";
+}
+
+}  // namespace shaker::report

@@ -1,0 +1,42 @@
+#include "report/markdown_report.h"
+
+#include "report/markdown_tables.h"
+
+namespace shaker::report {
+
+std::string markdown_report(const ReportContent& rc) {
+  std::string md = "# shaker report\n\n";
+  for (const auto& s : rc.summary) md += s + "\n\n";
+  md += rc.plots_note + (rc.plots_drawn ? " The plots are in report.html; the data of every figure is in its CSV files." : "") + "\n\n";
+
+  md += "## Configurations\n\n" + markdown_table(rc.configurations);
+  md += "## Scene points\n\n" + markdown_table(rc.points);
+
+  md += "## Contact-model headline table\n\n" + rc.contact_model_note + " Data: `contact_models.csv`.\n\n";
+  for (const auto& t : rc.contact_model) md += markdown_table(t);
+
+  md += "## Claims\n\n" + rc.claims_note + "\n\n";
+  if (rc.claims_defined) md += markdown_table(rc.claims);
+
+  for (const auto& f : rc.figures) {
+    md += "## " + f.title + "\n\n";
+    if (!f.empty_reason.empty()) md += f.empty_reason + "\n\n";
+    else if (!f.caption.empty()) md += f.caption + "\n\n";
+    if (!f.csv_files.empty()) {
+      md += "Data:";
+      for (const auto& c : f.csv_files) md += " `" + c + "`";
+      md += "\n\n";
+    }
+    for (const auto& p : f.panels)
+      if (!p.skipped.empty()) md += "- " + p.title + ": plot skipped (" + p.skipped + ")\n";
+    for (const auto& t : f.tables) md += markdown_table(t);
+    md += "\n";
+  }
+
+  md += "## Inputs\n\n" + markdown_table(rc.inputs);
+  md += "## Skipped\n\n";
+  md += rc.skipped.rows.empty() ? "None.\n\n" : markdown_table(rc.skipped);
+  return md;
+}
+
+}  // namespace shaker::report

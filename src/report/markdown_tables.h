@@ -1,0 +1,13 @@
+#pragma once
+// Markdown rendering of report tables and of the whole report.md.
+
+#include <string>
+
+#include "report/table.h"
+
+namespace shaker::report {
+
+/// A GitHub-style pipe table (cells escaped: '|' -> '\|', newlines -> spaces), caption in italics above.
+std::string markdown_table(const Table& t);
+
+}  // namespace shaker::report

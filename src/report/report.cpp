@@ -1,0 +1,39 @@
+#include "report/report.h"
+
+#include "report/atomic_write.h"
+#include "report/claims.h"
+#include "report/gnuplot_svg.h"
+#include "report/html_report.h"
+#include "report/markdown_report.h"
+#include "report/report_content.h"
+#include "report/result_set.h"
+#include "util/spec_error.h"
+
+namespace shaker::report {
+
+namespace fs = std::filesystem;
+
+ReportSummary write_report(const std::vector<fs::path>& dirs, const fs::path& out) {
+  ResultSet rs = load_result_set(dirs, out);
+  if (rs.files_found == 0) throw SpecError("dirs", "no result.json found under the given directories");
+  ClaimVerdicts claims = evaluate_claims(rs, read_claims(locate_claims(dirs)));
+  const Gnuplot gp = Gnuplot::detect();
+  std::vector<OutputFile> files;
+  ReportContent rc = build_content(rs, claims, gp, files);
+  files.push_back({"report.md", markdown_report(rc)});
+  files.push_back({"report.html", html_report(rc)});
+  fs::create_directories(out);
+  ReportSummary s;
+  for (const auto& f : files) {
+    write_file_atomic(out / f.name, f.content);
+    s.files.push_back(f.name);
+  }
+  s.runs = rs.runs.size();
+  s.skipped = rs.skipped.size();
+  s.configurations = rs.configs.size();
+  s.points = rs.points.size();
+  s.plots = gp.available();
+  return s;
+}
+
+}  // namespace shaker::report

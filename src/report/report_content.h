@@ -1,0 +1,35 @@
+#pragma once
+// The report's content, computed once from the runs and rendered twice (report.md, report.html):
+// inputs, configurations and scene points, the contact-model headline table, the claims and
+// Figs. 1-4. Also collects the CSV files.
+
+#include <string>
+#include <vector>
+
+#include "report/claims.h"
+#include "report/figure.h"
+#include "report/gnuplot_svg.h"
+#include "report/result_set.h"
+#include "report/table.h"
+
+namespace shaker::report {
+
+struct ReportContent {
+  std::vector<std::string> summary;  ///< paragraphs (Markdown inline: **bold**, `code`)
+  std::string plots_note;
+  bool plots_drawn = false;
+  Table inputs, skipped, configurations, points;
+  std::vector<Table> contact_model;
+  std::string contact_model_note;
+  std::string claims_note;  ///< "claims not defined", or where they were read from
+  bool claims_defined = false;
+  Table claims;
+  std::vector<Figure> figures;
+  std::vector<std::string> data_files;  ///< CSV files written beside the report
+};
+
+/// Builds the content; appends every CSV to `files`.
+ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, const Gnuplot& gp,
+                            std::vector<OutputFile>& files);
+
+}  // namespace shaker::report

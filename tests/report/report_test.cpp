@@ -1,0 +1,409 @@
+// `shaker report` end to end on synthetic result.json files: the contact-model table's differences
+// and flags, the seed rule, claim verdicts, null handling, skipped runs, sweep-only figures and a
+// self-contained HTML page.
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "report/fake_runs.h"
+#include "support/test_support.h"
+
+namespace shaker {
+namespace {
+
+using nlohmann::json;
+namespace fx = test::report_fixture;
+using Row = std::map<std::string, std::string>;
+
+std::string read_text(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// CSV rows as column -> cell (the report's CSVs quote only cells with commas or quotes).
+std::vector<Row> read_csv(const std::filesystem::path& f) {
+  std::vector<Row> rows;
+  std::ifstream in(f);
+  std::string line;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::string cur;
+    bool quoted = false;
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      char c = l[i];
+      if (quoted) {
+        if (c == '"' && i + 1 < l.size() && l[i + 1] == '"') cur += '"', ++i;
+        else if (c == '"') quoted = false;
+        else cur += c;
+      } else if (c == '"') quoted = true;
+      else if (c == ',') cells.push_back(cur), cur.clear();
+      else cur += c;
+    }
+    cells.push_back(cur);
+    return cells;
+  };
+  if (!std::getline(in, line)) return rows;
+  auto head = split(line);
+  while (std::getline(in, line)) {
+    auto cells = split(line);
+    Row r;
+    for (std::size_t i = 0; i < head.size() && i < cells.size(); ++i) r[head[i]] = cells[i];
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+Row find_row(const std::vector<Row>& rows, const Row& match) {
+  for (const auto& r : rows) {
+    bool ok = true;
+    for (const auto& [k, v] : match) ok = ok && r.count(k) && r.at(k) == v;
+    if (ok) return r;
+  }
+  return {};
+}
+
+test::CommandResult report(const test::TempDir& dir, const std::string& inputs = "runs") {
+  return test::run_shaker("report '" + (dir / inputs).string() + "' --out '" + (dir / "report").string() + "'");
+}
+
+/// A claims file with the given rows (id, rule, resolution).
+void write_claims(const std::filesystem::path& f, const std::vector<std::array<std::string, 3>>& rows) {
+  std::ofstream out(f);
+  out << "# Claims\n\n| id | claim | rule | resolution |\n|---|---|---|---|\n";
+  for (const auto& r : rows) out << "| " << r[0] << " | claim " << r[0] << " | " << r[1] << " | " << r[2] << " |\n";
+}
+
+bool gnuplot_present() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
+
+TEST(Report, ContactModelTableShowsDifferenceFromPaperModel) {
+  test::TempDir dir;
+  fx::FakeRun paper;
+  paper.write(dir / "runs" / "paper");
+  fx::FakeRun smooth;
+  smooth.model = "frictionless";
+  smooth.net = 0;
+  smooth.net_half = 1e-5;  // net drag +3e-4 N above the paper model's, far outside the combined 5.1e-5
+  smooth.write(dir / "runs" / "smooth");
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  auto rows = test::read_json(dir / "runs" / "paper" / "result.json");  // inputs untouched
+  EXPECT_EQ(rows["status"], "ok");
+  auto csv = read_csv(dir / "report" / "contact_models.csv");
+  Row net = find_row(csv, {{"configuration", "native/frictionless"}, {"quantity", "net_tangential_N"}});
+  ASSERT_FALSE(net.empty());
+  EXPECT_EQ(net["reference"], "native/paper_linear");
+  EXPECT_NEAR(std::stod(net["diff"]), 3e-4, 1e-12);
+  const double half = std::hypot(5e-5, 1e-5);
+  EXPECT_NEAR(std::stod(net["diff_hi"]) - std::stod(net["diff"]), half, 1e-12);
+  EXPECT_EQ(net["significant"], "yes");
+  EXPECT_EQ(net["seeds"], "1");
+  EXPECT_EQ(net["cycles"], "100");
+  // Equal onsets: a zero difference, not significant.
+  Row onsets = find_row(csv, {{"configuration", "native/frictionless"}, {"quantity", "onsets_rising_per_cycle"}});
+  EXPECT_EQ(onsets["significant"], "no");
+  Row dir_row = find_row(csv, {{"configuration", "native/frictionless"}, {"quantity", "direction_left"}});
+  EXPECT_EQ(dir_row["value"], "down");
+  EXPECT_EQ(dir_row["diff"], "same");
+  // The reference row has no difference.
+  Row ref = find_row(csv, {{"configuration", "native/paper_linear"}, {"quantity", "net_tangential_N"}});
+  EXPECT_EQ(ref["diff"], "");
+
+  const std::string md = read_text(dir / "report" / "report.md");
+  EXPECT_NE(md.find("native/paper_linear (paper model, reference)"), std::string::npos);
+  EXPECT_NE(md.find("Δ +0.0003 ± 5.1e-05 ✱"), std::string::npos) << md;
+  EXPECT_NE(md.find("-0.0003 [-0.00035, -0.00025]; 1 seed, 100 cycles"), std::string::npos);
+  EXPECT_NE(md.find("claims not defined"), std::string::npos);
+}
+
+TEST(Report, SeedsOfAPointAreCombinedAsReplicates) {
+  test::TempDir dir;
+  for (int seed : {1, 2}) {
+    fx::FakeRun run;
+    run.seed = seed;
+    run.J = seed == 1 ? 1.0 : 1.2;
+    run.J_half = 0.1;
+    run.write(dir / "runs" / ("s" + std::to_string(seed)));
+  }
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto csv = read_csv(dir / "report" / "contact_models.csv");
+  Row j = find_row(csv, {{"configuration", "native/paper_linear"}, {"quantity", "J_left"}});
+  ASSERT_FALSE(j.empty());
+  EXPECT_NEAR(std::stod(j["value"]), 1.1, 1e-12);
+  // Two seeds: half-width max(sqrt(0.1^2 + 0.1^2)/2, t(1) s/sqrt(2)) = 12.706 * 0.1.
+  EXPECT_NEAR(std::stod(j["hi"]) - 1.1, 12.706 * 0.1, 1e-3);
+  EXPECT_EQ(j["seeds"], "2");
+  EXPECT_EQ(j["cycles"], "200");
+  // Both seeds of the one scene point, one configuration.
+  const std::string md = read_text(dir / "report" / "report.md");
+  EXPECT_NE(md.find("| P1 | 15 | 20 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("2 (seeds 1 2)"), std::string::npos);
+}
+
+TEST(Report, ClaimVerdictsFollowTheDragRule) {
+  test::TempDir dir;
+  fx::FakeRun paper;  // net -3e-4 ± 5e-5: reproduced
+  paper.write(dir / "runs" / "paper");
+  fx::FakeRun up;  // upward drag: not reproduced
+  up.model = "hertz_mindlin";
+  up.net = 3e-4;
+  up.write(dir / "runs" / "hertz");
+  fx::FakeRun zero;  // interval contains 0 (and is wider than 50 % of |value|): inconclusive
+  zero.backend = "box2d";
+  zero.model = "box2d_rigid_impulse";
+  zero.net = -1e-5;
+  zero.net_half = 4e-5;
+  zero.write(dir / "runs" / "box2d");
+  write_claims(dir / "claims.md", {{"drag_down", "`wall_shear.net_tangential_N` interval entirely < 0", "interval half-width ≤ 50 % of |value|"},
+                                   {"j_zero_frictionless_wall", "run with mu = 0", "J ± 20 % of the baseline J"},
+                                   {"made_up", "anything", "1"}});
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "claims.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = read_text(dir / "report" / "report.md");
+  const auto line = md.substr(md.find("| drag_down |"), md.find('\n', md.find("| drag_down |")) - md.find("| drag_down |"));
+  // Columns: the reference first, then by label: box2d/..., native/hertz_mindlin.
+  const auto p = line.find("**reproduced**"), b = line.find("**inconclusive**"), h = line.find("**not reproduced**");
+  ASSERT_NE(p, std::string::npos) << line;
+  ASSERT_NE(b, std::string::npos) << line;
+  ASSERT_NE(h, std::string::npos) << line;
+  EXPECT_LT(p, b);
+  EXPECT_LT(b, h);
+  EXPECT_NE(line.find("50 % of \\|value\\|"), std::string::npos) << "pipes inside a cell survive: " << line;
+  const auto jz = md.substr(md.find("| j_zero_frictionless_wall |"));
+  EXPECT_NE(jz.substr(0, jz.find('\n')).find("**no data**"), std::string::npos);
+  const auto mu = md.substr(md.find("| made_up |"));
+  EXPECT_NE(mu.substr(0, mu.find('\n')).find("**no evaluator**"), std::string::npos);
+  auto items = read_csv(dir / "report" / "claims.csv");
+  Row up_item = find_row(items, {{"claim", "drag_down"}, {"configuration", "native/hertz_mindlin"}});
+  EXPECT_EQ(up_item["verdict"], "not reproduced");
+}
+
+TEST(Report, FrictionlessWallClaimUsesTheBaselineJAsResolution) {
+  test::TempDir dir;
+  fx::FakeRun base;  // μ_pw = 1: J = 0.3
+  base.write(dir / "runs" / "mu1");
+  fx::FakeRun smooth;
+  smooth.spec["materials"]["particle_wall"]["mu"] = 0.0;
+  smooth.direction = "none";
+  smooth.J = 0.01;
+  smooth.J_half = 0.03;  // contains 0, half-width 0.03 <= 20 % of 0.3
+  smooth.write(dir / "runs" / "mu0");
+  write_claims(dir / "claims.md", {{"j_zero_frictionless_wall", "directions none and J contains 0", "J ± 20 % of the baseline J"}});
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "claims.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto items = read_csv(dir / "report" / "claims.csv");
+  Row jz = find_row(items, {{"claim", "j_zero_frictionless_wall"}});
+  EXPECT_EQ(jz["verdict"], "reproduced") << jz["note"];
+  EXPECT_EQ(jz["point"], "P1");  // μ_pw = 0 sorts first
+}
+
+TEST(Report, SmallAlphaWidthClaimNeedsTheDoublingPair) {
+  test::TempDir dir;
+  fx::FakeRun a;  // α = 10/50 = 0.2, w = 10 ± 1
+  a.spec["container"]["width_over_d"] = 50;
+  a.spec["particles"].erase("count");
+  a.spec["particles"]["bed_depth_over_d"] = 10;
+  a.w = 10;
+  a.write(dir / "runs" / "w50");
+  write_claims(dir / "claims.md", {{"w_constant_small_alpha", "w/d interval within 10 ± 3 d, and a doubling", "w ± 1.5 d"}});
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "claims.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::string md = read_text(dir / "report" / "report.md");
+  auto line = md.substr(md.find("| w_constant_small_alpha |"));
+  EXPECT_NE(line.substr(0, line.find('\n')).find("**inconclusive**"), std::string::npos) << line.substr(0, line.find('\n'));
+
+  fx::FakeRun b = a;  // W doubled at the same α: w = 10.5 ± 1, change 5 % ± 14 %
+  b.spec["container"]["width_over_d"] = 100;
+  b.spec["particles"]["bed_depth_over_d"] = 20;
+  b.w = 10.5;
+  b.write(dir / "runs" / "w100");
+  r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  md = read_text(dir / "report" / "report.md");
+  line = md.substr(md.find("| w_constant_small_alpha |"));
+  EXPECT_NE(line.substr(0, line.find('\n')).find("**reproduced**"), std::string::npos) << line.substr(0, line.find('\n'));
+  // The pair also makes a Fig. 2 series (α ≤ 0.2).
+  auto fig2 = read_csv(dir / "report" / "fig2_width.csv");
+  ASSERT_EQ(fig2.size(), 2u);
+  EXPECT_EQ(fig2[0]["series"], "α ≤ 0.2");
+  EXPECT_EQ(fig2[1]["W_over_d"], "100");
+}
+
+TEST(Report, NullsAndInapplicableBlocksRenderAsNotAvailable) {
+  test::TempDir dir;
+  fx::FakeRun run;
+  run.displacement_csv = false;
+  json rec = run.record();
+  rec["observables"]["convection"] = {{"applicable", false}, {"reason", "no measured cycles"}};
+  rec["observables"]["wall_shear"]["net_tangential_N"] = nullptr;
+  rec["observables"]["wall_shear"]["ci95"]["impulse_down_Ns"] = nullptr;
+  rec["observables"]["wall_shear"]["ci95"]["down_up_ratio"] = {nullptr, nullptr};
+  rec["observables"]["wall_shear"]["tangential_N"][1] = nullptr;
+  rec["observables"].erase("wall_contacts");
+  rec["observables"]["displacement_field"] = {{"applicable", false}};
+  std::filesystem::create_directories(dir / "runs" / "a");
+  test::write_json(dir / "runs" / "a" / "result.json", rec);
+  write_claims(dir / "claims.md", {{"drag_down", "entirely < 0", "50 %"}, {"onsets_rising", "rising > falling", "±20 %"}});
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "claims.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = read_text(dir / "report" / "report.md");
+  EXPECT_NE(md.find("| net side-wall drag (cycle-mean F_t) [N] | n/a; 0 seeds, 0 cycles |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| direction at the left wall | n/a;"), std::string::npos);
+  EXPECT_NE(md.find("2.5e-05 [n/a]"), std::string::npos);  // value without interval
+  EXPECT_NE(md.find("| wall-contact onsets while rising [1/cycle] | n/a;"), std::string::npos);
+  auto line = md.substr(md.find("| drag_down |"));
+  EXPECT_NE(line.substr(0, line.find('\n')).find("**no data**"), std::string::npos);
+  EXPECT_NE(md.find("no runs for this figure (no displacement_field"), std::string::npos);
+}
+
+TEST(Report, UnfinishedAndUnreadableRunsAreSkippedAndListed) {
+  test::TempDir dir;
+  fx::FakeRun ok;
+  ok.write(dir / "runs" / "ok");
+  fx::FakeRun bad = ok;
+  bad.status = "unstable";
+  bad.seed = 2;
+  bad.write(dir / "runs" / "unstable");
+  std::filesystem::create_directories(dir / "runs" / "broken");
+  std::ofstream(dir / "runs" / "broken" / "result.json") << "{\"status\": \"ok\",";
+  fx::FakeRun dup = ok;  // same configuration, point and seed as "ok"
+  dup.write(dir / "runs" / "zz_copy");
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("1 run(s)"), std::string::npos) << r.output;
+  const std::string md = read_text(dir / "report" / "report.md");
+  const std::string skipped = md.substr(md.find("## Skipped"));
+  EXPECT_NE(skipped.find("status \"unstable\""), std::string::npos) << skipped;
+  EXPECT_NE(skipped.find("unreadable JSON"), std::string::npos) << skipped;
+  EXPECT_NE(skipped.find("duplicate of"), std::string::npos) << skipped;
+
+  // A missing input is bad input (exit 2), an input without any result.json too.
+  auto missing = test::run_shaker("report '" + (dir / "nope").string() + "' --out '" + (dir / "r2").string() + "'");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  std::filesystem::create_directories(dir / "empty");
+  auto empty = test::run_shaker("report '" + (dir / "empty").string() + "' --out '" + (dir / "r3").string() + "'");
+  EXPECT_EQ(empty.exit_code, 2) << empty.output;
+}
+
+TEST(Report, SweepFiguresNeedASweep) {
+  test::TempDir dir;
+  fx::FakeRun base;
+  base.write(dir / "runs" / "a");
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::string md = read_text(dir / "report" / "report.md");
+  EXPECT_NE(md.find("no runs for this figure (no configuration has a sweep of the container width"), std::string::npos);
+  EXPECT_NE(md.find("no runs for this figure (no configuration has a sweep of the vibration amplitude"), std::string::npos);
+  EXPECT_TRUE(read_csv(dir / "report" / "fig3_amplitude.csv").empty());
+
+  for (double a : {0.6, 1.2}) {  // an amplitude sweep of the same scene
+    fx::FakeRun s = base;
+    s.spec["vibration"]["amplitude_over_d"] = a;
+    s.J = a;
+    s.write(dir / "runs" / ("amp" + std::to_string(a)));
+  }
+  r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  md = read_text(dir / "report" / "report.md");
+  EXPECT_EQ(md.find("no configuration has a sweep of the vibration amplitude"), std::string::npos);
+  auto fig3 = read_csv(dir / "report" / "fig3_amplitude.csv");
+  Row amp = find_row(fig3, {{"panel", "a_over_d"}, {"a_over_d", "1.2"}});
+  ASSERT_FALSE(amp.empty());
+  EXPECT_NEAR(std::stod(amp["J_over_w_d"]), 1.2 / 5, 1e-9);
+  EXPECT_EQ(find_row(fig3, {{"panel", "a_over_d"}}).at("configuration"), "native/paper_linear");
+  // Fig. 4 data per configuration and phase bin.
+  auto shear = read_csv(dir / "report" / "fig4_wall_shear.csv");
+  Row bin = find_row(shear, {{"point", "P3"}, {"phase_deg", "225"}});
+  EXPECT_NEAR(std::stod(bin["tangential_over_Mg"]), -8e-4 / 0.004, 1e-12);
+}
+
+TEST(Report, HtmlIsSelfContainedWithInlinePlots) {
+  test::TempDir dir;
+  fx::FakeRun paper;
+  paper.write(dir / "runs" / "paper");
+  fx::FakeRun b2 = paper;
+  b2.backend = "box2d";
+  b2.model = "box2d_rigid_impulse";
+  b2.write(dir / "runs" / "box2d");
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string html = read_text(dir / "report" / "report.html");
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  EXPECT_EQ(html.find(" src="), std::string::npos);
+  EXPECT_NE(html.find("<table>"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "report" / "fig1_displacement_native_paper_linear.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "report" / "fig1_displacement_box2d_box2d_rigid_impulse.csv"));
+  if (!gnuplot_present()) GTEST_SKIP() << "gnuplot not installed: plots are not drawn";
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  // Ids of different plots do not collide (gnuplot uses the same ids in every SVG).
+  EXPECT_EQ(html.find("id='gpPt0'"), std::string::npos);
+}
+
+TEST(Report, WithoutGnuplotTheTablesRenderAndPlotsAreSkipped) {
+  test::TempDir dir;
+  fx::FakeRun paper;
+  paper.write(dir / "runs" / "paper");
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  fx::EnvGuard gp("SHAKER_GNUPLOT", (dir / "no-gnuplot").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("plots skipped"), std::string::npos) << r.output;
+  const std::string html = read_text(dir / "report" / "report.html");
+  EXPECT_EQ(html.find("<svg"), std::string::npos);
+  EXPECT_NE(html.find("Plots were skipped"), std::string::npos);
+  EXPECT_NE(html.find("plot skipped"), std::string::npos);
+  EXPECT_NE(html.find("net side-wall drag"), std::string::npos);
+}
+
+TEST(Report, ReadsTheCommittedBaselineRecord) {
+  // A real record (schema of src/run/run.cpp), not a synthetic one: the numbers pass through unchanged.
+  const auto base = test::source_dir() / "results" / "baseline";
+  if (!std::filesystem::exists(base / "native" / "result.json")) GTEST_SKIP() << "no committed baseline result";
+  test::TempDir dir;
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (test::source_dir() / "docs" / "claims.md").string());
+  auto r = test::run_shaker("report '" + base.string() + "' --out '" + (dir / "report").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json rec = test::read_json(base / "native" / "result.json");
+  auto csv = read_csv(dir / "report" / "contact_models.csv");
+  Row net = find_row(csv, {{"configuration", "native/paper_linear"}, {"quantity", "net_tangential_N"}});
+  ASSERT_FALSE(net.empty());
+  // CSV numbers carry 10 significant digits.
+  const double v = rec["observables"]["wall_shear"]["net_tangential_N"].get<double>();
+  const double lo = rec["observables"]["wall_shear"]["ci95"]["net_tangential_N"][0].get<double>();
+  EXPECT_NEAR(std::stod(net["value"]), v, 1e-9 * std::abs(v));
+  EXPECT_NEAR(std::stod(net["lo"]), lo, 1e-9 * std::abs(lo));
+  Row dirl = find_row(csv, {{"quantity", "direction_left"}});
+  EXPECT_EQ(dirl["value"], rec["observables"]["convection"]["left"]["direction"].get<std::string>());
+  // Fig. 1 keeps every visited bin of the run's field.
+  std::size_t visited = 0;
+  for (const auto& b : read_csv(base / "native" / "displacement_field.csv")) visited += std::stod(b.at("n")) > 0;
+  EXPECT_EQ(read_csv(dir / "report" / "fig1_displacement_native_paper_linear.csv").size(), visited);
+  auto fig4 = read_csv(dir / "report" / "fig4_wall_shear.csv");
+  EXPECT_EQ(fig4.size(), 72u);
+  if (std::filesystem::exists(test::source_dir() / "docs" / "claims.md")) {
+    auto items = read_csv(dir / "report" / "claims.csv");
+    EXPECT_FALSE(find_row(items, {{"claim", "drag_down"}}).empty());
+  }
+}
+
+}  // namespace
+}  // namespace shaker
