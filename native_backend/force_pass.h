@@ -68,7 +68,9 @@ long pair_forces(const ParticleArrays& p, NeighbourList& nl, const PairLaw& pp, 
       const double dx = xi_ - x[j], dy = yi - y[j], rs = ri + r[j];
       const double d2 = dx * dx + dy * dy;
       if (d2 >= rs * rs) {
-        if constexpr (kHistory) xi[k] = 0;  // separated: the spring is dropped
+        if constexpr (kHistory) {
+          if (xi[k] != 0) xi[k] = 0;  // separated: the spring is dropped (store only when needed)
+        }
         continue;
       }
       ++touching;

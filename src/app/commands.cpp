@@ -106,7 +106,7 @@ int command_run(const RunArgs& a) {
           auto ignored = entry.ignored_fields(scenes[i]);
           if (!ignored.empty()) {
             std::lock_guard<std::mutex> lock(print);
-            std::cerr << "warning: " << p.id << ": the " << entry.name << " backend ignores " << ignored.size()
+            std::cerr << "warning: " << (sweep ? p.id : a.spec) << ": the " << entry.name << " backend ignores " << ignored.size()
                       << " field(s) of the spec:";
             for (const auto& f : ignored) std::cerr << " " << f;
             std::cerr << " (listed in result.json ignored_fields)\n";

@@ -56,6 +56,7 @@ void apply_override(json& spec, const std::string& assignment) {
       {"count", "bed_depth_over_d"},             {"wall_height", "wall_height_over_d"},
       {"dt", "fraction_of_contact_time"},        {"nu_n", "restitution"}};
   for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (node->is_null()) *node = json::object();  // a section the spec left out
     if (!node->is_object()) throw SpecError("--set " + path, "\"" + parts[i] + "\" is inside a non-object");
     if (i + 1 == parts.size()) {
       for (const auto& group : synonyms)
