@@ -45,6 +45,23 @@ TEST(Cli, TwoParticleSpecRunsAndWritesACompleteRecord) {
   EXPECT_NEAR((vx[1].get<double>() - vx[0].get<double>()) / 0.5, 0.80, 0.02);
 }
 
+TEST(Cli, TwoParticleSpecRunsOnBox2DThroughTheBackendSwitch) {
+  test::TempDir dir;
+  test::write_json(dir / "two.json", two_particles());
+  auto r = test::run_shaker("run '" + (dir / "two.json").string() + "' --backend box2d --quiet --out '" +
+                            (dir / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  json res = test::read_json(dir / "out" / "result.json");
+  EXPECT_EQ(res["backend"], "box2d");
+  EXPECT_EQ(res["status"], "ok");
+  // Box2D ignores the spring constants and the native time step; it must say so.
+  EXPECT_FALSE(res["ignored_fields"].empty());
+  auto vx = res["final_state"]["vx"];
+  EXPECT_NEAR(vx[0].get<double>() + vx[1].get<double>(), 0.0, 1e-9);
+  // Restitution derived from k and nu for the mean pair (0.800), applied by Box2D.
+  EXPECT_NEAR((vx[1].get<double>() - vx[0].get<double>()) / 0.5, 0.80, 0.01);
+}
+
 TEST(Cli, SameSpecGivesTheSameStateHashInTwoProcesses) {
   test::TempDir dir;
   json spec = test::read_json(test::source_dir() / "experiments/baseline.json");
