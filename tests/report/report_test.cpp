@@ -378,9 +378,13 @@ TEST(Report, ReadsTheCommittedBaselineRecord) {
   // A real record (schema of src/run/run.cpp), not a synthetic one: the numbers pass through unchanged.
   const auto base = test::source_dir() / "results" / "baseline";
   if (!std::filesystem::exists(base / "native" / "result.json")) GTEST_SKIP() << "no committed baseline result";
+  // Only the Table 1 record: results/baseline also holds control runs at other scene points, and
+  // the rows of this test must not depend on which point the report happens to list first.
   test::TempDir dir;
+  std::filesystem::create_directories(dir / "runs");
+  std::filesystem::copy(base / "native", dir / "runs" / "native", std::filesystem::copy_options::recursive);
   fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (test::source_dir() / "docs" / "claims.md").string());
-  auto r = test::run_shaker("report '" + base.string() + "' --out '" + (dir / "report").string() + "'");
+  auto r = test::run_shaker("report '" + (dir / "runs").string() + "' --out '" + (dir / "report").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const json rec = test::read_json(base / "native" / "result.json");
   auto csv = read_csv(dir / "report" / "contact_models.csv");
