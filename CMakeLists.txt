@@ -11,7 +11,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SHAKER_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-option(SHAKER_NATIVE_ARCH "Tune for the build machine (-march=native)" OFF)
+option(SHAKER_NATIVE_ARCH "Tune for the build machine (-march=native, with -ffp-contract=off: same numbers as a portable build)" ON)
 option(SHAKER_OPENMP "Enable the OpenMP path of the native backend" ON)
 
 # No -ffast-math anywhere: it removes the NaN/Inf checks the stability guard relies on.
@@ -26,7 +26,7 @@ if(SHAKER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(SHAKER_NATIVE_ARCH)
-  add_compile_options(-march=native)
+  add_compile_options(-march=native -ffp-contract=off)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -51,7 +51,7 @@ if(SHAKER_SANITIZE)
   string(APPEND SHAKER_BUILD_FLAGS " -fsanitize=address,undefined")
 endif()
 if(SHAKER_NATIVE_ARCH)
-  string(APPEND SHAKER_BUILD_FLAGS " -march=native")
+  string(APPEND SHAKER_BUILD_FLAGS " -march=native -ffp-contract=off")
 endif()
 
 add_subdirectory(src)

@@ -6,6 +6,7 @@
 // (see NativeBackend::compute_forces).
 
 #include <cstdint>
+#include <vector>
 
 #include "backend/wall_loads.h"
 #include "native_backend/contact/contact_kernels.h"
@@ -40,11 +41,21 @@ struct ForceBuffer {
 template <TangentialRole T>
 constexpr bool kKeepsHistory = T == TangentialRole::SpringCoulomb || T == TangentialRole::Mindlin;
 
+/// Scratch of one thread's pair pass: the list entries of its rows that touch this step.
+struct TouchingPairs {
+  std::vector<std::int32_t> entry;
+};
+
 /// Pair forces of rows [i0, i1) of the half list, accumulated into `out` (for both partners).
 /// Returns the number of touching pairs.
+///
+/// Two passes: a branch-free overlap test of every listed entry, one flat loop over the entries
+/// of the block, which compacts the touching ones; then the forces of those only. A shaken bed
+/// touches a sixth of its listed pairs and which ones changes from step to step, so a branch per
+/// entry, or an inner loop per row (2-3 entries, varying), is mispredicted at almost every row.
 template <NormalRole N, TangentialRole T, bool Clamp>
 long pair_forces(const ParticleArrays& p, NeighbourList& nl, const PairLaw& pp, double dt, std::size_t i0,
-                 std::size_t i1, ForceBuffer out) {
+                 std::size_t i1, ForceBuffer out, TouchingPairs& touching_pairs) {
   constexpr bool kHistory = kKeepsHistory<T>;
   constexpr bool kTorque = T != TangentialRole::None;
   double* __restrict fx = out.fx;
@@ -56,55 +67,67 @@ long pair_forces(const ParticleArrays& p, NeighbourList& nl, const PairLaw& pp, 
   const double* __restrict vy = p.vy.data();
   const double* __restrict w = p.w.data();
   const double* __restrict r = p.r.data();
-  const std::int32_t* start = nl.row_start().data();
-  const std::int32_t* partner = nl.partner().data();
-  double* xi = kHistory ? nl.history().data() : nullptr;
-  long touching = 0;
-  for (std::size_t i = i0; i < i1; ++i) {
-    const double xi_ = x[i], yi = y[i], ri = r[i], vxi = vx[i], vyi = vy[i], wi = w[i];
-    double fxi = 0, fyi = 0, tqi = 0;
-    for (std::int32_t k = start[i]; k < start[i + 1]; ++k) {
-      const std::int32_t j = partner[k];
-      const double dx = xi_ - x[j], dy = yi - y[j], rs = ri + r[j];
-      const double d2 = dx * dx + dy * dy;
-      if (d2 >= rs * rs) {
-        if constexpr (kHistory) {
-          if (xi[k] != 0) xi[k] = 0;  // separated: the spring is dropped (store only when needed)
-        }
-        continue;
-      }
-      ++touching;
-      const double dist = std::sqrt(d2), inv = 1.0 / dist;
-      const double nx = dx * inv, ny = dy * inv, delta = rs - dist;
-      const double dvx = vxi - vx[j], dvy = vyi - vy[j];
-      const double vn = dvx * nx + dvy * ny;
-      const double fn = normal_force<N, Clamp>(delta, vn, pp);
-      double ft = 0;
-      if constexpr (kTorque) {
-        const double ut = -dvx * ny + dvy * nx - (wi * ri + w[j] * r[j]);
-        double unused = 0;
-        ft = tangential_force<T>(ut, fn, delta, dt, kHistory ? xi[k] : unused, pp);
-      }
-      const double cfx = fn * nx - ft * ny, cfy = fn * ny + ft * nx;
-      fxi += cfx, fyi += cfy;
-      fx[j] -= cfx, fy[j] -= cfy;
-      if constexpr (kTorque) {
-        tqi -= ri * ft;
-        tq[j] -= r[j] * ft;
-      }
-    }
-    fx[i] += fxi, fy[i] += fyi;
-    if constexpr (kTorque) tq[i] += tqi;
+  const std::int32_t* __restrict owner = nl.owner().data();
+  const std::int32_t* __restrict partner = nl.partner().data();
+  double* __restrict xi = kHistory ? nl.history().data() : nullptr;
+
+  const std::int32_t k0 = nl.row_start()[i0], k1 = nl.row_start()[i1];
+  const std::size_t listed = static_cast<std::size_t>(k1 - k0);
+  if (touching_pairs.entry.size() < listed) touching_pairs.entry.resize(listed);
+  std::int32_t* __restrict hit = touching_pairs.entry.data();
+  std::size_t hits = 0;
+  for (std::int32_t k = k0; k < k1; ++k) {
+    const std::int32_t i = owner[k], j = partner[k];
+    const double dx = x[i] - x[j], dy = y[i] - y[j], rs = r[i] + r[j];
+    const bool touch = dx * dx + dy * dy < rs * rs;
+    hit[hits] = k;
+    hits += touch;
+    // Separated: the spring is dropped. A multiply by 1 or 0, not a branch (x 1 is exact).
+    if constexpr (kHistory) xi[k] *= static_cast<double>(touch);
   }
-  return touching;
+
+  // A row's own forces are summed apart and added once, after its last touching pair, as in a
+  // loop over rows: the same additions in the same order, so the two-pass split changes no bit.
+  double fxi = 0, fyi = 0, tqi = 0;
+  for (std::size_t h = 0; h < hits; ++h) {
+    const std::int32_t k = hit[h], i = owner[k], j = partner[k];
+    const double dx = x[i] - x[j], dy = y[i] - y[j], rs = r[i] + r[j];
+    const double dist = std::sqrt(dx * dx + dy * dy), inv = 1.0 / dist;
+    const double nx = dx * inv, ny = dy * inv, delta = rs - dist;
+    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
+    const double vn = dvx * nx + dvy * ny;
+    const double fn = normal_force<N, Clamp>(delta, vn, pp);
+    double ft = 0;
+    if constexpr (kTorque) {
+      const double ut = -dvx * ny + dvy * nx - (w[i] * r[i] + w[j] * r[j]);
+      double unused = 0;
+      ft = tangential_force<T>(ut, fn, delta, dt, kHistory ? xi[k] : unused, pp);
+    }
+    const double cfx = fn * nx - ft * ny, cfy = fn * ny + ft * nx;
+    fxi += cfx, fyi += cfy;
+    fx[j] -= cfx, fy[j] -= cfy;
+    if constexpr (kTorque) {
+      tqi -= r[i] * ft;
+      tq[j] -= r[j] * ft;
+    }
+    const bool last = h + 1 == hits || owner[hit[h + 1]] != i;
+    fx[i] += last ? fxi : 0.0, fy[i] += last ? fyi : 0.0;  // + 0.0 is exact
+    fxi = last ? 0.0 : fxi, fyi = last ? 0.0 : fyi;
+    if constexpr (kTorque) {
+      tq[i] += last ? tqi : 0.0;
+      tqi = last ? 0.0 : tqi;
+    }
+  }
+  return static_cast<long>(hits);
 }
 
-/// Wall forces of particles [i0, i1), added to the particle arrays' forces. The wall's velocity
-/// enters the relative velocity (side-wall friction is what drives the convection).
-/// Returns the number of particle-wall contacts; `loads` gets this block's share when Record.
+/// Wall forces of the wall candidates idx[c0, c1) (see WallCandidates), added to the particle
+/// arrays' forces. The wall's velocity enters the relative velocity (side-wall friction is what
+/// drives the convection). Returns the number of particle-wall contacts; `loads` gets this
+/// block's share when Record.
 template <NormalRole N, TangentialRole T, bool Clamp, bool Record>
 long wall_forces(ParticleArrays& p, const PairLaw& pw, const WallGeometry& g, WallContacts& wc, double dt,
-                 std::size_t i0, std::size_t i1, WallLoads& loads) {
+                 const std::int32_t* idx, std::size_t c0, std::size_t c1, WallLoads& loads) {
   constexpr bool kHistory = kKeepsHistory<T>;
   constexpr bool kTorque = T != TangentialRole::None;
   const double* __restrict x = p.x.data();
@@ -114,9 +137,9 @@ long wall_forces(ParticleArrays& p, const PairLaw& pw, const WallGeometry& g, Wa
   const double* __restrict w = p.w.data();
   const double* __restrict r = p.r.data();
   long touching = 0;
-  for (std::size_t i = i0; i < i1; ++i) {
+  for (std::size_t c = c0; c < c1; ++c) {
+    const std::size_t i = static_cast<std::size_t>(idx[c]);
     std::uint8_t now = 0;
-    // Cheap reject: most particles touch no wall.
     const bool near_floor = g.floor && y[i] - r[i] < g.y_floor;
     const bool below_top = y[i] <= g.top;
     const bool near_left = g.left && below_top && x[i] < r[i];

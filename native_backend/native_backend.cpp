@@ -16,6 +16,7 @@
 #include "native_backend/neighbour_list.h"
 #include "native_backend/particle_arrays.h"
 #include "native_backend/runtime_guard.h"
+#include "native_backend/wall_candidates.h"
 #include "scene/container_motion.h"
 #include "scene/packing.h"
 #include "util/spec_error.h"
@@ -61,6 +62,7 @@ class NativeBackend final : public Backend {
   ParticleArrays p_;
   NeighbourList nl_;
   WallContacts wc_;
+  WallCandidates wall_candidates_;
   WallGeometry g_;
   GuardLimits limits_;
   WallLoads loads_;
@@ -70,6 +72,7 @@ class NativeBackend final : public Backend {
   int threads_ = 1;
   std::vector<std::vector<double>> buffers_;   ///< per-thread force buffers (threads > 1)
   std::vector<WallLoads> thread_loads_;
+  std::vector<TouchingPairs> touching_;        ///< per-thread scratch of the pair pass
   std::vector<std::size_t> row_split_;
   double t_ = 0;
   long steps_ = 0;
@@ -87,6 +90,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
 #ifndef SHAKER_HAVE_OPENMP
   threads_ = 1;  // built without OpenMP: recorded as 1 in active()
 #endif
+  touching_.resize(static_cast<std::size_t>(threads_));
   // Leave out what the scene does not need: no history without friction, no rotation without torque.
   tangential_ = law_.model.tangential;
   if (law_.pp.mu == 0 && (law_.pw.mu == 0 || !s.container.present)) tangential_ = TangentialRole::None;
@@ -140,8 +144,9 @@ void NativeBackend::force_step() {
   const double* m = p_.m.data();
   if (threads_ == 1) {
     for (std::size_t i = 0; i < n; ++i) fx[i] = 0, fy[i] = -g * m[i], tq[i] = 0;
-    contacts_ = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {fx, fy, tq});
-    contacts_ += wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, 0, n, loads_);
+    contacts_ = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {fx, fy, tq}, touching_[0]);
+    contacts_ += wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, wall_candidates_.index().data(), 0,
+                                                  wall_candidates_.index().size(), loads_);
     return;
   }
 #ifdef SHAKER_HAVE_OPENMP
@@ -169,7 +174,8 @@ void NativeBackend::force_step() {
       std::fill(b.begin(), b.end(), 0.0);
       buf = {b.data(), b.data() + n, b.data() + 2 * n};
     }
-    pair_contacts[t] = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, rows[t], rows[t + 1], buf);
+    pair_contacts[t] = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, rows[t], rows[t + 1], buf,
+                                               touching_[static_cast<std::size_t>(t)]);
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -179,9 +185,11 @@ void NativeBackend::force_step() {
       }
     // Walls: per particle, no conflicts; loads summed per thread, then in thread order.
     local[t].clear();
-    const std::size_t chunk = (n + static_cast<std::size_t>(nt) - 1) / static_cast<std::size_t>(nt);
-    const std::size_t w0 = std::min(n, chunk * static_cast<std::size_t>(t)), w1 = std::min(n, w0 + chunk);
-    wall_contacts[t] = wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, w0, w1, local[t]);
+    const std::size_t nc = wall_candidates_.index().size();
+    const std::size_t chunk = (nc + static_cast<std::size_t>(nt) - 1) / static_cast<std::size_t>(nt);
+    const std::size_t w0 = std::min(nc, chunk * static_cast<std::size_t>(t)), w1 = std::min(nc, w0 + chunk);
+    wall_contacts[t] = wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, wall_candidates_.index().data(), w0,
+                                                        w1, local[t]);
   }
   contacts_ = 0;
   for (int t = 0; t < nt; ++t) {
@@ -205,6 +213,7 @@ void NativeBackend::compute_forces() {
   g_.y_floor = motion_.y(t_);
   g_.v_wall = motion_.v(t_);
   g_.top = g_.y_floor + scene_.container.wall_height;
+  if (wall_candidates_.stale(nl_, g_)) wall_candidates_.select(p_, nl_, g_, wc_);
   loads_.clear();
   // The model is resolved once; this switch picks the instantiation, never per contact.
   const bool hertz = law_.model.normal == NormalRole::Hertz;
@@ -288,7 +297,7 @@ void NativeBackend::read_state(ParticleState& out) const {
 
 nlohmann::json NativeBackend::active() const {
   const bool history = !nl_.history().empty() || !wc_.xi[0].empty();
-  std::size_t bytes = nl_.bytes() + p_.size() * (12 * sizeof(double) + 1);
+  std::size_t bytes = nl_.bytes() + wall_candidates_.bytes() + p_.size() * (12 * sizeof(double) + 1);
   for (const auto& v : wc_.xi) bytes += v.capacity() * sizeof(double);
   return {{"contact_model", law_.model.name},
           {"force_kernels", {{"normal", to_string(law_.model.normal)},
@@ -302,7 +311,9 @@ nlohmann::json NativeBackend::active() const {
           {"neighbour_search", {{"method", "cell grid + half Verlet list (CSR)"},
                                 {"skin_m", nl_.skin()},
                                 {"rebuild_rule", "max displacement > skin/2"},
-                                {"rebuilds", nl_.rebuilds()}}},
+                                {"rebuilds", nl_.rebuilds()},
+                                {"listed_pairs_per_particle",
+                                 p_.size() ? static_cast<double>(nl_.pair_count()) / static_cast<double>(p_.size()) : 0}}},
           {"dt_s", plan_.dt},
           {"steps_per_cycle", plan_.steps_per_cycle},
           {"threads", threads_},

@@ -27,6 +27,9 @@ class NeighbourList {
   std::size_t pair_count() const { return j_.size(); }
   const std::vector<std::int32_t>& row_start() const { return start_; }  ///< size N+1
   const std::vector<std::int32_t>& partner() const { return j_; }
+  /// Row (first particle i) of each entry: lets the force pass run one flat loop over entries,
+  /// with no inner loop whose varying trip count would mispredict at almost every row.
+  const std::vector<std::int32_t>& owner() const { return i_; }
   std::vector<double>& history() { return xi_; }  ///< empty when !keep_history
   const std::vector<double>& history() const { return xi_; }
   long rebuilds() const { return rebuilds_; }
@@ -37,7 +40,7 @@ class NeighbourList {
  private:
   double skin_;
   bool keep_history_;
-  std::vector<std::int32_t> start_, j_;
+  std::vector<std::int32_t> start_, j_, i_;
   std::vector<double> xi_;
   std::vector<double> x_ref_, y_ref_;
   // Scratch reused across builds (no allocation in steady state).

@@ -36,12 +36,14 @@ inline double tangential_force(double ut, double fn, double delta, double dt, do
     double kt = p.k_t;
     if constexpr (T == TangentialRole::Mindlin) kt *= std::sqrt(delta);
     xi += ut * dt;
-    double ft = -kt * xi;
-    if (std::abs(ft) > cap) {
-      ft = std::copysign(cap, ft);
-      xi = kt > 0 ? -ft / kt : 0;
-    }
-    return ft;
+    // Selects, not a branch: whether a contact slides changes unpredictably from step to step,
+    // and a mispredicted branch here costs more than the division it would skip.
+    const double ft_spring = -kt * xi;
+    const double ft_cap = std::copysign(cap, ft_spring);
+    const double xi_cap = kt > 0 ? -ft_cap / kt : 0;
+    const bool slide = std::abs(ft_spring) > cap;
+    xi = slide ? xi_cap : xi;
+    return slide ? ft_cap : ft_spring;
   } else if constexpr (T == TangentialRole::ViscousCoulomb) {
     double ft = -p.gamma_t * ut;
     return std::abs(ft) > cap ? std::copysign(cap, ft) : ft;

@@ -134,12 +134,19 @@ std::vector<SweepPoint> expand_sweep(const json& spec, const std::string& backen
     }
     p.index = static_cast<int>(idx);
     p.id = id.str();
-    std::string backend = p.spec.value("backend", "native");
-    if (!backend_filter.empty() && backend != backend_filter) {
-      if (spec.contains("backends")) continue;  // select that backend's points
-      p.spec["backend"] = backend_filter;         // override a single-backend spec
-    }
     points.push_back(std::move(p));
+  }
+  if (!backend_filter.empty()) {
+    // A sweep whose points use several backends (a "backends" list, or "backend" inside cases or an
+    // axis) is filtered to that backend's points; a single-backend sweep is switched to it.
+    auto backend_of = [](const SweepPoint& q) { return q.spec.value("backend", std::string("native")); };
+    bool several = false;
+    for (const auto& q : points) several = several || backend_of(q) != backend_of(points.front());
+    if (several) {
+      std::erase_if(points, [&](const SweepPoint& q) { return backend_of(q) != backend_filter; });
+    } else {
+      for (auto& q : points) q.spec["backend"] = backend_filter;
+    }
   }
   for (std::size_t i = 0; i < points.size(); ++i) points[i].index = static_cast<int>(i);
   return points;

@@ -1,0 +1,44 @@
+#include "native_backend/wall_candidates.h"
+
+#include <cmath>
+
+namespace shaker::native {
+
+bool WallCandidates::stale(const NeighbourList& nl, const WallGeometry& g) const {
+  return nl.rebuilds() != list_build_ || std::abs(g.y_floor - y_floor_ref_) > 0.5 * nl.skin();
+}
+
+void WallCandidates::select(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
+                            WallContacts& wc) {
+  const std::size_t n = p.size();
+  const double* xr = nl.x_ref();
+  const double* yr = nl.y_ref();
+  const double skin = nl.skin();
+  listed_.resize(n, 0);
+  previous_.swap(index_);
+  index_.clear();
+  for (std::int32_t i : previous_) listed_[static_cast<std::size_t>(i)] = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double r = p.r[i];
+    const bool floor = g.floor && yr[i] - r - g.y_floor < skin;
+    const bool left = g.left && xr[i] - r < skin;
+    const bool right = g.right && g.width - xr[i] - r < skin;
+    if (floor | left | right) {
+      index_.push_back(static_cast<std::int32_t>(i));
+      listed_[i] = 1;
+    }
+  }
+  // Leaving the list means a positive gap to every wall; clear the state anyway, so a stale onset
+  // flag or wall spring cannot survive to the next time the particle is listed.
+  for (std::int32_t i : previous_) {
+    const auto u = static_cast<std::size_t>(i);
+    if (listed_[u]) continue;
+    wc.touching[u] = 0;
+    for (auto& xi : wc.xi)
+      if (!xi.empty()) xi[u] = 0;
+  }
+  y_floor_ref_ = g.y_floor;
+  list_build_ = nl.rebuilds();
+}
+
+}  // namespace shaker::native

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Runs the paper's experiments (experiments/*.json) into results/experiments/<name>/ and regenerates
+# the committed report (results/report/) from them and results/baseline/.
+#
+# Usage: scripts/experiments.sh [--tier full|quick] [--jobs N] [--backend B] [--only NAME[,NAME...]] [--no-report]
+#   full   (default) every experiment at its stated cycles and seeds (README: measured times).
+#   quick  every experiment at 1 warm-up and 4 measured cycles (settle at most 0.3 s), into runs/quick/
+#          (not committed; a smoke test of the whole chain: its verdicts are not evidence).
+# Finished points are skipped, so an interrupted run resumes where it stopped. Each experiment's
+# wall time is appended to <out>/timings.tsv. SHAKER=path selects the binary (default ./build/shaker);
+# a copy of it is taken first, so rebuilding while experiments run does not change them.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+tier=full jobs=$(nproc) backend="" only="" report=1
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --tier) tier="$2"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
+    --backend) backend="$2"; shift 2 ;;
+    --only) only="$2"; shift 2 ;;
+    --no-report) report=0; shift ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    *) echo "experiments.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
+  esac
+done
+case "$tier" in
+  full) out=results/experiments; report_out=results/report; extra=() ;;
+  quick) out=runs/quick; report_out=runs/quick/report;
+         extra=(--set run.warmup_cycles=1 --set run.measure_cycles=4 --set run.settle.max_time=0.3) ;;
+  *) echo "experiments.sh: --tier must be full or quick, not '$tier'" >&2; exit 2 ;;
+esac
+
+src=${SHAKER:-./build/shaker}
+[[ -x "$src" ]] || { echo "experiments.sh: $src not found; build first: bash scripts/build.sh" >&2; exit 1; }
+mkdir -p "$out"
+bin=$(mktemp -d)/shaker
+cp "$src" "$bin"
+
+names=(contact_models restitution friction fig1_aspect fig2_width fig2_depth fig3_amplitude box2d_length_unit)
+[[ -n "$only" ]] && IFS=, read -r -a names <<<"$only"
+for name in "${names[@]}"; do
+  spec=experiments/$name.json
+  [[ -f "$spec" ]] || { echo "experiments.sh: no experiment $spec" >&2; exit 2; }
+  args=(run "$spec" --out "$out/$name" --jobs "$jobs" "${extra[@]}")
+  if [[ -n "$backend" ]]; then
+    # An experiment without a point on that backend is skipped, not an error.
+    "$bin" run "$spec" --backend "$backend" --dry-run >/dev/null 2>&1 || { echo "$name: no $backend point, skipped"; continue; }
+    args+=(--backend "$backend")
+  fi
+  echo "== $name ($spec) -> $out/$name" >&2
+  t0=$(date +%s)
+  "$bin" "${args[@]}"
+  printf '%s\t%s\t%s\t%s s\t%s\n' "$(date -u +%FT%TZ)" "$name" "${backend:-all}" "$(( $(date +%s) - t0 ))" \
+    "$(cut -d' ' -f1-3 /proc/loadavg)" >>"$out/timings.tsv"
+done
+
+if [[ $report == 1 ]]; then
+  inputs=("$out")
+  [[ $tier == full ]] && inputs+=(results/baseline)
+  "$bin" report "${inputs[@]}" --out "$report_out"
+fi
