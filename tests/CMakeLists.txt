@@ -22,3 +22,15 @@ foreach(kind unit slow)
   add_dependencies(shaker_${kind}_tests shaker)
   gtest_discover_tests(shaker_${kind}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${kind})
 endforeach()
+
+# Google Benchmark of the native kernels (not a test; see tests/bench/native_kernels_bench.cpp).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(shaker_kernel_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/native_kernels_bench.cpp ${SUPPORT})
+  target_include_directories(shaker_kernel_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(shaker_kernel_bench PRIVATE shaker_app benchmark::benchmark)
+  target_compile_definitions(shaker_kernel_bench PRIVATE
+    SHAKER_EXE="$<TARGET_FILE:shaker>" SHAKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+else()
+  message(STATUS "Google Benchmark not found: shaker_kernel_bench is not built (apt-get install libbenchmark-dev)")
+endif()

@@ -1,0 +1,92 @@
+// The OpenMP path of the native force pass: bitwise reproducible for a given thread count (fixed
+// row blocks, per-thread buffers summed in thread order, no atomics), and the same physics as one
+// thread up to the order of the additions.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "native_backend/native_backend.h"
+#include "scene/packing.h"
+#include "scene/scene_json.h"
+#include "support/small_scenes.h"
+
+namespace shaker {
+namespace {
+
+Scene shaken_bed() {
+  return parse_scene(nlohmann::json{
+      {"particles", {{"count", 400}, {"diameter", {{"min", 0.9e-3}, {"max", 1.1e-3}}}, {"density", 2500}}},
+      {"container", {{"width_over_d", 20}, {"wall_height_over_d", 100}}},
+      {"vibration", {{"frequency", 20}, {"amplitude_over_d", 1.0}}},
+      {"materials", test::table1_materials()},
+      {"time_step", {{"dt", 3.504e-6}}},
+      {"run", {{"warmup_cycles", 1}, {"measure_cycles", 1}}}});
+}
+
+void advance(Backend& b, long settle_steps, long shaken_steps) {
+  for (long k = 0; k < settle_steps; ++k) b.step();
+  b.start_vibration();
+  b.record_wall_loads(true);
+  for (long k = 0; k < shaken_steps; ++k) b.step();
+}
+
+TEST(NativeThreads, TwoThreadsGiveBitwiseIdenticalRuns) {
+  const Scene s = shaken_bed();
+  auto a = create_native_backend(s, 2), b = create_native_backend(s, 2);
+  ASSERT_EQ(a->active()["threads"], 2) << "built without OpenMP?";
+  advance(*a, 20000, 14270);
+  advance(*b, 20000, 14270);
+  ParticleState sa, sb;
+  a->read_state(sa);
+  b->read_state(sb);
+  EXPECT_EQ(sa.x, sb.x);
+  EXPECT_EQ(sa.vy, sb.vy);
+  EXPECT_EQ(sa.omega, sb.omega);
+  for (int w = 0; w < 3; ++w) EXPECT_EQ(a->wall_loads().wall[w].fy, b->wall_loads().wall[w].fy);
+}
+
+TEST(NativeThreads, TwoThreadsMatchOneThreadUpToRoundingOnADenseBed) {
+  // A compressed lattice (pitch 0.995 d_mean, diameters 0.9-1.1 mm): every particle touches its
+  // neighbours from the first step. The thread count changes only the order of the additions, so
+  // after a few steps the states agree to rounding (a trajectory over many collisions would not:
+  // rounding differences grow chaotically).
+  Rng rng(11);
+  nlohmann::json list = nlohmann::json::array();
+  const double pitch = 0.995e-3;
+  for (int i = 0; i < 400; ++i) {
+    const int row = i / 20, col = i % 20;
+    list.push_back({{"x", (col + 0.75 + 0.5 * (row % 2)) * pitch}, {"y", (row * std::sqrt(3.0) / 2 + 0.55) * pitch},
+                    {"d", rng.uniform(0.9e-3, 1.1e-3)}});
+  }
+  const Scene s = parse_scene(nlohmann::json{{"particles", {{"list", list}, {"density", 2500}}},
+                                             {"container", {{"width", 21.5 * pitch}, {"wall_height", 0.1}}},
+                                             {"vibration", {{"frequency", 20}, {"amplitude_over_d", 1.0}}},
+                                             {"materials", test::table1_materials()},
+                                             {"time_step", {{"dt", 3.504e-6}}},
+                                             {"run", {{"settle", false}, {"warmup_cycles", 1}, {"measure_cycles", 1}}}});
+  auto one = create_native_backend(s, 1), two = create_native_backend(s, 2);
+  advance(*one, 0, 20);
+  advance(*two, 0, 20);
+  EXPECT_GT(one->contact_count(), 500);
+  EXPECT_EQ(one->contact_count(), two->contact_count());
+  ParticleState a, b;
+  one->read_state(a);
+  two->read_state(b);
+  double dx = 0, dv = 0, vmax = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    dx = std::max(dx, std::abs(a.x[i] - b.x[i]) + std::abs(a.y[i] - b.y[i]));
+    dv = std::max(dv, std::abs(a.vx[i] - b.vx[i]) + std::abs(a.vy[i] - b.vy[i]) + std::abs(a.omega[i] - b.omega[i]) * 5e-4);
+    vmax = std::max(vmax, std::abs(a.vx[i]) + std::abs(a.vy[i]));
+  }
+  EXPECT_GT(vmax, 1e-3) << "the compressed lattice should be expanding";
+  EXPECT_LT(dx, 1e-15) << "m; positions are ~1e-2 m";
+  EXPECT_LT(dv, 1e-10 * vmax);
+  double fy1 = 0, fy2 = 0;
+  for (int w = 0; w < 3; ++w) fy1 += one->wall_loads().wall[w].fy, fy2 += two->wall_loads().wall[w].fy;
+  EXPECT_NEAR(fy1, fy2, 1e-9 * std::abs(fy1));
+  EXPECT_NE(fy1, 0.0);
+}
+
+}  // namespace
+}  // namespace shaker
