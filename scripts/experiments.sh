@@ -2,39 +2,46 @@
 # Runs the paper's experiments (experiments/*.json) into results/experiments/<name>/ and regenerates
 # the committed report (results/report/) from them and results/baseline/.
 #
-# Usage: scripts/experiments.sh [--tier full|quick] [--jobs N] [--backend B] [--only NAME[,NAME...]] [--no-report]
+# Usage: scripts/experiments.sh [--tier full|quick] [--jobs N] [--backend B] [--only NAME[,NAME...]] [--out DIR] [--no-report]
 #   full   (default) every experiment at its stated cycles and seeds (README: measured times).
-#   quick  every experiment at 1 warm-up and 4 measured cycles (settle at most 0.3 s), into runs/quick/
-#          (not committed; a smoke test of the whole chain: its verdicts are not evidence).
+#   quick  every point of every experiment at 1 warm-up and 2 measured cycles (settled for 0.02-0.1 s),
+#          into runs/quick/ (not committed). A smoke test of the whole chain, run by ctest (label slow):
+#          the report gives no verdict below 200 measured cycles per seed.
 # Finished points are skipped, so an interrupted run resumes where it stopped. Each experiment's
 # wall time is appended to <out>/timings.tsv. SHAKER=path selects the binary (default ./build/shaker);
 # a copy of it is taken first, so rebuilding while experiments run does not change them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-tier=full jobs=$(nproc) backend="" only="" report=1
+tier=full jobs=$(nproc) backend="" only="" report=1 out_override=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --tier) tier="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
     --backend) backend="$2"; shift 2 ;;
     --only) only="$2"; shift 2 ;;
+    --out) out_override="$2"; shift 2 ;;
     --no-report) report=0; shift ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "experiments.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
 case "$tier" in
   full) out=results/experiments; report_out=results/report; extra=() ;;
   quick) out=runs/quick; report_out=runs/quick/report;
-         extra=(--set run.warmup_cycles=1 --set run.measure_cycles=4 --set run.settle.max_time=0.3) ;;
+         extra=(--set run.warmup_cycles=1 --set run.measure_cycles=2 --set run.settle.min_time=0.02
+                --set run.settle.max_time=0.1 --quiet) ;;
   *) echo "experiments.sh: --tier must be full or quick, not '$tier'" >&2; exit 2 ;;
 esac
+
+if [[ -n "$out_override" ]]; then out=$out_override; report_out=$out_override/report; fi
 
 src=${SHAKER:-./build/shaker}
 [[ -x "$src" ]] || { echo "experiments.sh: $src not found; build first: bash scripts/build.sh" >&2; exit 1; }
 mkdir -p "$out"
-bin=$(mktemp -d)/shaker
+bin_dir=$(mktemp -d)
+trap 'rm -rf "$bin_dir"' EXIT
+bin=$bin_dir/shaker
 cp "$src" "$bin"
 
 names=(contact_models restitution friction fig1_aspect fig2_width fig2_depth fig3_amplitude box2d_length_unit)

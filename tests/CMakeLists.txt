@@ -34,3 +34,14 @@ if(benchmark_FOUND)
 else()
   message(STATUS "Google Benchmark not found: shaker_kernel_bench is not built (apt-get install libbenchmark-dev)")
 endif()
+
+# The quick tier of every experiment (2 measured cycles per point) and its report: the whole chain
+# from specs to report, without verdicts (label slow: not run under the sanitizers).
+add_test(NAME QuickTier.EveryExperimentRunsAndReports
+         COMMAND bash -c "rm -rf ${CMAKE_BINARY_DIR}/quick-tier && bash '${CMAKE_SOURCE_DIR}/scripts/experiments.sh' --tier quick --out ${CMAKE_BINARY_DIR}/quick-tier \
+                          && test -s quick-tier/report/report.html \
+                          && ! grep -E '[*][*](reproduced|not reproduced)[*][*]' quick-tier/report/report.md"
+         WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(QuickTier.EveryExperimentRunsAndReports PROPERTIES
+                     LABELS slow TIMEOUT 1200 ENVIRONMENT "SHAKER=$<TARGET_FILE:shaker>"
+                     REQUIRED_FILES $<TARGET_FILE:shaker>)

@@ -155,11 +155,24 @@ ClaimVerdicts evaluate_claims(const ResultSet& rs, const ClaimsFile& claims) {
       std::vector<ClaimItem> items;
       ClaimContext ctx{rs, row, c, items};
       ClaimResult r = it->second(ctx);
+      // Coverage floor (docs/claims.md): a verdict needs >= kMinVerdictCycles measured cycles per
+      // seed in every item behind it; a short run (the quick tier) gives numbers, not verdicts.
+      bool short_run = false;
       for (auto& item : items) {
         item.claim = row.id;
         item.config = rs.configs[static_cast<std::size_t>(c)].label;
+        const bool decided = item.verdict == Verdict::Reproduced || item.verdict == Verdict::NotReproduced;
+        if (decided && item.value.cycles > 0 && item.value.cycles < kMinVerdictCycles * std::max(item.value.seeds, 1)) {
+          item.verdict = Verdict::Inconclusive;
+          item.note += std::string(item.note.empty() ? "" : "; ") + "fewer than " + std::to_string(kMinVerdictCycles) +
+                       " measured cycles per seed: no verdict";
+          short_run = true;
+        }
         v.items.push_back(item);
       }
+      if (short_run && (r.verdict == Verdict::Reproduced || r.verdict == Verdict::NotReproduced))
+        r = {Verdict::Inconclusive, "fewer than " + std::to_string(kMinVerdictCycles) +
+                                        " measured cycles per seed behind it (quick tier): no verdict"};
       per.push_back(r);
     }
     v.by_claim.push_back(per);

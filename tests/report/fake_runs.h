@@ -24,7 +24,7 @@ inline nlohmann::json small_spec() {
       "particle_particle": {"k_n": 5289, "nu_n": 8.337e-3, "k_t": 5289, "mu": 1.0},
       "particle_wall": {"k_n": 10580, "nu_n": 1.667e-2, "k_t": 10580, "mu": 1.0}},
     "time_step": {"dt": 3.504e-6},
-    "run": {"warmup_cycles": 1, "measure_cycles": 100}
+    "run": {"warmup_cycles": 1, "measure_cycles": 200}
   })");
 }
 
@@ -36,7 +36,7 @@ struct FakeRun {
   nlohmann::json spec = small_spec();
   std::string backend = "native", model = "paper_linear", status = "ok";
   int seed = 1;
-  double cycles = 100;
+  double cycles = 200;
   // Convection, per wall (left, right).
   std::string direction = "down";
   double J = 0.3, J_half = 0.1, w = 5, w_half = 1, h = 15, h_half = 1, H = 20;

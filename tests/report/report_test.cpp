@@ -106,7 +106,7 @@ TEST(Report, ContactModelTableShowsDifferenceFromPaperModel) {
   EXPECT_NEAR(std::stod(net["diff_hi"]) - std::stod(net["diff"]), half, 1e-12);
   EXPECT_EQ(net["significant"], "yes");
   EXPECT_EQ(net["seeds"], "1");
-  EXPECT_EQ(net["cycles"], "100");
+  EXPECT_EQ(net["cycles"], "200");
   // Equal onsets: a zero difference, not significant.
   Row onsets = find_row(csv, {{"configuration", "native/frictionless"}, {"quantity", "onsets_rising_per_cycle"}});
   EXPECT_EQ(onsets["significant"], "no");
@@ -120,7 +120,7 @@ TEST(Report, ContactModelTableShowsDifferenceFromPaperModel) {
   const std::string md = read_text(dir / "report" / "report.md");
   EXPECT_NE(md.find("native/paper_linear (paper model, reference)"), std::string::npos);
   EXPECT_NE(md.find("Δ +0.0003 ± 5.1e-05 ✱"), std::string::npos) << md;
-  EXPECT_NE(md.find("-0.0003 [-0.00035, -0.00025]; 1 seed, 100 cycles"), std::string::npos);
+  EXPECT_NE(md.find("-0.0003 [-0.00035, -0.00025]; 1 seed, 200 cycles"), std::string::npos);
   EXPECT_NE(md.find("claims not defined"), std::string::npos);
 }
 
@@ -143,11 +143,33 @@ TEST(Report, SeedsOfAPointAreCombinedAsReplicates) {
   // Two seeds: half-width max(sqrt(0.1^2 + 0.1^2)/2, t(1) s/sqrt(2)) = 12.706 * 0.1.
   EXPECT_NEAR(std::stod(j["hi"]) - 1.1, 12.706 * 0.1, 1e-3);
   EXPECT_EQ(j["seeds"], "2");
-  EXPECT_EQ(j["cycles"], "200");
+  EXPECT_EQ(j["cycles"], "400");
   // Both seeds of the one scene point, one configuration.
   const std::string md = read_text(dir / "report" / "report.md");
   EXPECT_NE(md.find("| P1 | 15 | 20 |"), std::string::npos) << md;
   EXPECT_NE(md.find("2 (seeds 1 2)"), std::string::npos);
+}
+
+TEST(Report, RunsShorterThanTwoHundredCyclesGiveNumbersButNoVerdict) {
+  // The quick tier (a few cycles) must not produce verdicts: the drag of this run is clearly
+  // downward, yet with 4 measured cycles the claim is inconclusive and says why.
+  test::TempDir dir;
+  fx::FakeRun quick;
+  quick.cycles = 4;
+  quick.write(dir / "runs" / "quick");
+  write_claims(dir / "claims.md", {{"drag_down", "`wall_shear.net_tangential_N` interval entirely < 0", "interval half-width ≤ 50 % of |value|"}});
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "claims.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = read_text(dir / "report" / "report.md");
+  const auto line = md.substr(md.find("| drag_down |"), md.find('\n', md.find("| drag_down |")) - md.find("| drag_down |"));
+  EXPECT_EQ(line.find("**reproduced**"), std::string::npos) << line;
+  EXPECT_NE(line.find("**inconclusive**"), std::string::npos) << line;
+  EXPECT_NE(line.find("fewer than 200 measured cycles"), std::string::npos) << line;
+  auto items = read_csv(dir / "report" / "claims.csv");
+  Row it = find_row(items, {{"claim", "drag_down"}});
+  ASSERT_FALSE(it.empty());
+  EXPECT_EQ(it["verdict"], "inconclusive");
 }
 
 TEST(Report, ClaimVerdictsFollowTheDragRule) {
