@@ -96,6 +96,7 @@ int command_bench(const BenchArgs& a) {
                         {"contacts_per_particle_step", bmin.contacts_per_particle_step},
                         {"neighbour_rebuilds_per_repeat", bmin.rebuilds},
                         {"host", host},
+                        {"memory_bytes_per_particle", backend->active().value("memory_bytes_per_particle", 0.0)},
                         {"build", SHAKER_BUILD_FLAGS},
                         {"version", SHAKER_GIT_DESCRIBE}};
   if (a.json) {
@@ -111,6 +112,8 @@ int command_bench(const BenchArgs& a) {
               omed.ns_per_particle_step, 100 * (omin.ns_per_particle_step / bmin.ns_per_particle_step - 1));
   std::printf("  contacts per particle-step %.3f, neighbour rebuilds per repeat %ld\n", bmin.contacts_per_particle_step,
               bmin.rebuilds);
+  if (out["memory_bytes_per_particle"].get<double>() > 0)
+    std::printf("  memory %.0f bytes per particle\n", out["memory_bytes_per_particle"].get<double>());
   std::printf("  load average %s, build: %s\n", host.value("load_average", nlohmann::json::array()).dump().c_str(),
               SHAKER_BUILD_FLAGS);
   return kExitOk;

@@ -45,6 +45,13 @@ ParticleArrays dense_bed(std::size_t n) {
   return p;
 }
 
+/// Time per call divided by the particle count, shown in ns.
+benchmark::Counter per_particle(std::size_t n) {
+  return benchmark::Counter(static_cast<double>(n),
+                            benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+benchmark::Counter per_particle(int n) { return per_particle(static_cast<std::size_t>(n)); }
+
 PairLaw table1_pp() { return {5289, 8.337e-3, 5289, 1.0, 0}; }
 
 void PairForcesSpringCoulomb(benchmark::State& state) {
@@ -61,8 +68,7 @@ void PairForcesSpringCoulomb(benchmark::State& state) {
   }
   state.counters["touching_per_particle"] = static_cast<double>(touching) / static_cast<double>(n);
   state.counters["listed_per_particle"] = static_cast<double>(nl.pair_count()) / static_cast<double>(n);
-  state.counters["ns_per_particle"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
-                                                                                   benchmark::Counter::kInvert);
+  state.counters["ns_per_particle"] = per_particle(n);
 }
 BENCHMARK(PairForcesSpringCoulomb)->Arg(1000)->Arg(16000)->Arg(64000);
 
@@ -75,8 +81,7 @@ void NeighbourListBuild(benchmark::State& state) {
     nl.build(p.x, p.y, p.r);
     benchmark::DoNotOptimize(nl.partner().data());
   }
-  state.counters["ns_per_particle"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
-                                                                                   benchmark::Counter::kInvert);
+  state.counters["ns_per_particle"] = per_particle(n);
 }
 BENCHMARK(NeighbourListBuild)->Arg(1000)->Arg(64000);
 
@@ -101,8 +106,7 @@ void WallForcesOfCandidates(benchmark::State& state) {
     benchmark::DoNotOptimize(c);
   }
   state.counters["candidates_per_particle"] = static_cast<double>(cand.index().size()) / static_cast<double>(n);
-  state.counters["ns_per_particle"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
-                                                                                   benchmark::Counter::kInvert);
+  state.counters["ns_per_particle"] = per_particle(n);
 }
 BENCHMARK(WallForcesOfCandidates)->Arg(1000);
 
@@ -115,8 +119,7 @@ void KickDrift(benchmark::State& state) {
                             p.fy.data(), p.inv_m.data(), xr.data(), yr.data(), 1e-8);
     benchmark::DoNotOptimize(moved);
   }
-  state.counters["ns_per_particle"] = benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate |
-                                                                                   benchmark::Counter::kInvert);
+  state.counters["ns_per_particle"] = per_particle(n);
 }
 BENCHMARK(KickDrift)->Arg(1000);
 
@@ -127,9 +130,7 @@ void BaselineStep(benchmark::State& state) {
   auto b = create_native_backend(s, static_cast<int>(state.range(0)));
   for (int k = 0; k < 20000; ++k) b->step();
   for (auto _ : state) b->step();
-  state.counters["ns_per_particle"] =
-      benchmark::Counter(static_cast<double>(s.particles.count), benchmark::Counter::kIsIterationInvariantRate |
-                                                                    benchmark::Counter::kInvert);
+  state.counters["ns_per_particle"] = per_particle(s.particles.count);
 }
 BENCHMARK(BaselineStep)->Arg(1);
 
