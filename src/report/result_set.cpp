@@ -22,11 +22,18 @@ const std::vector<int>& ResultSet::runs_at(int config, int point) const {
   return it == cells_.end() ? none : it->second;
 }
 
-json point_spec_of(const json& source) {
+json point_spec_of(const json& source, const json& record) {
   json p = source.is_object() ? source : json::object();
   // The configuration (backend, contact model, backend settings) and the replicate (seed) are not
   // part of the scene; the description is free text.
   for (const char* k : {"backend", "contact_model", "seed", "description", "native", "box2d"}) p.erase(k);
+  // A generated bed given as "count" or as "bed_depth_over_d" is the same scene when the resolved
+  // particle count is the same: key it by that count, so the two spellings meet at one point.
+  if (p.contains("particles") && p["particles"].is_object() && !p["particles"].contains("list") &&
+      record.contains("particles") && record["particles"].is_number_integer()) {
+    p["particles"].erase("bed_depth_over_d");
+    p["particles"]["count"] = record["particles"];
+  }
   return p;
 }
 
@@ -190,7 +197,7 @@ ResultSet load_result_set(const std::vector<fs::path>& dirs, const fs::path& exc
     run.config = cit->second;
 
     ScenePoint p;
-    p.spec = point_spec_of(source);
+    p.spec = point_spec_of(source, r);
     p.key = p.spec.dump();
     auto [pit, pnew] = point_index.emplace(p.key, static_cast<int>(points.size()));
     if (pnew) {

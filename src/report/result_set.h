@@ -72,8 +72,9 @@ class ResultSet {
 /// in `skipped`. Files under `exclude` (the report's own output) are ignored.
 ResultSet load_result_set(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& exclude);
 
-/// The scene-point key of a spec: the spec with the configuration and seed keys removed.
-nlohmann::json point_spec_of(const nlohmann::json& source);
+/// The scene-point key of a spec: the spec with the configuration and seed keys removed, and a
+/// generated bed keyed by the resolved particle count of `record` (count and bed_depth_over_d meet).
+nlohmann::json point_spec_of(const nlohmann::json& source, const nlohmann::json& record);
 
 /// `spec` with the leaves at the given JSON pointers removed (the sweep families of the figures).
 nlohmann::json without_paths(const nlohmann::json& spec, const std::vector<std::string>& pointers);

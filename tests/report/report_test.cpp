@@ -172,6 +172,26 @@ TEST(Report, RunsShorterThanTwoHundredCyclesGiveNumbersButNoVerdict) {
   EXPECT_EQ(it["verdict"], "inconclusive");
 }
 
+TEST(Report, CountAndBedDepthSpellingsOfOneBedAreOneScenePoint) {
+  // W/d = 15 with H/d = 20 is 300 particles, the count of the other run: the same scene, so the two
+  // seeds are replicates at one point, not two points.
+  test::TempDir dir;
+  fx::FakeRun by_count;
+  by_count.write(dir / "runs" / "count");
+  fx::FakeRun by_depth;
+  by_depth.seed = 2;
+  by_depth.spec["particles"].erase("count");
+  by_depth.spec["particles"]["bed_depth_over_d"] = 20;
+  by_depth.write(dir / "runs" / "depth");
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("at 1 scene point"), std::string::npos) << r.output;
+  auto csv = read_csv(dir / "report" / "contact_models.csv");
+  Row net = find_row(csv, {{"quantity", "net_tangential_N"}});
+  EXPECT_EQ(net["seeds"], "2");
+}
+
 TEST(Report, ClaimVerdictsFollowTheDragRule) {
   test::TempDir dir;
   fx::FakeRun paper;  // net -3e-4 ± 5e-5: reproduced
