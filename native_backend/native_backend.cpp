@@ -98,7 +98,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   const bool history = tangential_ == TangentialRole::SpringCoulomb || tangential_ == TangentialRole::Mindlin;
   nl_ = NeighbourList(s.native.skin_over_d * s.particles.d_mean(), history);
 
-  check_native_time_step(s);
+  check_native_time_step(s, law_);  // the law resolved once (a Hertz calibration takes ~1 s)
 
   auto init = initial_particles(s);
   const std::size_t n = init.size();
@@ -345,8 +345,9 @@ nlohmann::json describe_native(const Scene& scene) {
           {"skin_m", scene.native.skin_over_d * scene.particles.d_mean()}};
 }
 
-void check_native_time_step(const Scene& s) {
-  ResolvedContact law = resolve_contact(s);
+void check_native_time_step(const Scene& s) { check_native_time_step(s, resolve_contact(s)); }
+
+void check_native_time_step(const Scene& s, const ResolvedContact& law) {
   TimeStepPlan plan = plan_time_step(s, law);
   if (plan.dt > law.dt_stable && !s.allow_unstable) {
     std::ostringstream m;
