@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 
 #include "app/cli.h"
@@ -9,10 +10,15 @@ namespace shaker {
 int command_report(const ReportArgs& a) {
   std::vector<std::filesystem::path> dirs(a.dirs.begin(), a.dirs.end());
   report::ReportSummary s = report::write_report(dirs, a.out);  // SpecError -> exit 2 in cli_main
+  auto count = [&](const std::string& ext) {
+    return std::count_if(s.files.begin(), s.files.end(), [&](const std::string& f) {
+      return f.size() > ext.size() && f.compare(f.size() - ext.size(), ext.size(), ext) == 0;
+    });
+  };
   std::cout << "report: " << s.runs << " run(s) in " << s.configurations << " configuration(s) at " << s.points
             << " scene point(s), " << s.skipped << " skipped" << (s.plots ? "" : "; plots skipped (no gnuplot)") << "\n"
             << "wrote " << (std::filesystem::path(a.out) / "report.html").string() << ", report.md and "
-            << s.files.size() - 2 << " CSV file(s)\n";
+            << count(".csv") << " CSV and " << count(".svg") << " SVG file(s)\n";
   return kExitOk;
 }
 

@@ -116,4 +116,12 @@ std::string gp_quote(const std::string& s) {
   return q + "'";
 }
 
+std::string standalone_svg(const std::string& inlined) {
+  std::string s = inlined;
+  const auto at = s.find("<svg");
+  if (at == std::string::npos) return s;
+  s.insert(at + 4, " xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\"");
+  return "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n" + s.substr(at);
+}
+
 }  // namespace shaker::report

@@ -30,6 +30,10 @@ class Gnuplot {
   mutable int count_ = 0;
 };
 
+/// An inlined plot made a file of its own again (the namespaces the HTML copy drops), so the README
+/// and other documents can show it as an image.
+std::string standalone_svg(const std::string& inlined);
+
 /// Makes gnuplot's SVG document embeddable in HTML: drops the XML declaration and the namespace
 /// URLs (inline SVG in HTML needs neither, and the report must not reference any http(s) address),
 /// and prefixes every id (and its #references) with `prefix`, because gnuplot gives every plot the

@@ -400,6 +400,21 @@ TEST(Report, HtmlIsSelfContainedWithInlinePlots) {
   EXPECT_EQ(html.find("id='gpPt0'"), std::string::npos);
 }
 
+TEST(Report, EveryPlotIsAlsoAStandaloneSvgFile) {
+  if (!gnuplot_present()) GTEST_SKIP() << "gnuplot not installed: plots are not drawn";
+  test::TempDir dir;
+  fx::FakeRun paper;
+  paper.write(dir / "runs" / "paper");
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string svg = read_text(dir / "report" / "fig4_1.svg");
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
+  EXPECT_NE(svg.find("<svg xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_NE(r.output.find("SVG file(s)"), std::string::npos) << r.output;
+}
+
 TEST(Report, WithoutGnuplotTheTablesRenderAndPlotsAreSkipped) {
   test::TempDir dir;
   fx::FakeRun paper;
