@@ -6,6 +6,7 @@
 
 #include "app/backend_table.h"
 #include "app/commands.h"
+#include "app/precision_command.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -51,6 +52,16 @@ int cli_main(int argc, char** argv) {
   bench_cmd->add_flag("--json", bench.json, "Print the figures as JSON");
 
 
+  PrecisionArgs precision;
+  auto* precision_cmd =
+      app.add_subcommand("precision", "Contact-level work-precision: closed-form impacts on a ladder of time steps");
+  precision_cmd->add_option("--backend", precision.backend, "Backend (default: every backend)")
+      ->check(CLI::IsMember(backend_names));
+  precision_cmd->add_option("--out", precision.out, "Output directory (contact_precision.csv)")->capture_default_str();
+  precision_cmd->add_option("--repeat", precision.repeat, "Timed runs per case (the minimum is kept)")
+      ->check(CLI::Range(1, 1000));
+  precision_cmd->add_flag("--json", precision.json, "Print the figures as JSON");
+
   ReportArgs report;
   auto* report_cmd = app.add_subcommand("report", "Merge finished runs into an HTML/Markdown/CSV comparison report");
   report_cmd->add_option("dirs", report.dirs, "Run or sweep directories (searched for result.json)")->required();
@@ -67,6 +78,7 @@ int cli_main(int argc, char** argv) {
     if (*val_cmd) return command_validate(val);
     if (*bench_cmd) return command_bench(bench);
     if (*report_cmd) return command_report(report);
+    if (*precision_cmd) return command_precision(precision);
   } catch (const SpecError& e) {
     std::cerr << "shaker: error: " << e.what() << "\n";
     return kExitBadInput;
