@@ -25,7 +25,9 @@ class WallCandidates {
   void select(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g, WallContacts& wc);
 
   const std::vector<std::int32_t>& index() const { return index_; }
-  std::size_t bytes() const { return index_.capacity() * sizeof(std::int32_t) + listed_.capacity(); }
+  std::size_t bytes() const {
+    return (index_.capacity() + previous_.capacity()) * sizeof(std::int32_t) + listed_.capacity();
+  }
 
  private:
   std::vector<std::int32_t> index_, previous_;

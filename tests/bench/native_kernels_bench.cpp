@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "backend/wall_loads.h"
+#include "contact/linear_contact.h"
 #include "native_backend/force_pass.h"
 #include "native_backend/integrator.h"
 #include "native_backend/native_backend.h"
@@ -39,7 +40,7 @@ ParticleArrays dense_bed(std::size_t n) {
     p.y[i] = (row * std::sqrt(3.0) / 2 + 0.5) * pitch;
     p.r[i] = 0.5 * rng.uniform(0.9 * kD, 1.1 * kD);
     p.vx[i] = rng.uniform(-0.01, 0.01), p.vy[i] = rng.uniform(-0.01, 0.01);
-    const double m = 2500 * M_PI / 6 * std::pow(2 * p.r[i], 3);
+    const double m = sphere_mass(2500, 2 * p.r[i]);
     p.m[i] = m, p.inv_m[i] = 1 / m, p.inv_I[i] = 1 / (0.1 * m * 4 * p.r[i] * p.r[i]);
   }
   return p;
@@ -52,13 +53,20 @@ benchmark::Counter per_particle(std::size_t n) {
 }
 benchmark::Counter per_particle(int n) { return per_particle(static_cast<std::size_t>(n)); }
 
+/// The dense bed with its neighbour list at the production skin (0.2 d, history kept).
+struct ListedBed {
+  ParticleArrays p;
+  NeighbourList nl{0.2 * kD, true};
+  explicit ListedBed(std::size_t n) : p(dense_bed(n)) { nl.build(p.x, p.y, p.r); }
+};
+
 PairLaw table1_pp() { return {5289, 8.337e-3, 5289, 1.0, 0}; }
 
 void PairForcesSpringCoulomb(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  ParticleArrays p = dense_bed(n);
-  NeighbourList nl(0.2 * kD, true);
-  nl.build(p.x, p.y, p.r);
+  ListedBed bed(n);
+  ParticleArrays& p = bed.p;
+  NeighbourList& nl = bed.nl;
   TouchingPairs scratch;
   long touching = 0;
   for (auto _ : state) {
@@ -74,9 +82,9 @@ BENCHMARK(PairForcesSpringCoulomb)->Arg(1000)->Arg(16000)->Arg(64000);
 
 void NeighbourListBuild(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  ParticleArrays p = dense_bed(n);
-  NeighbourList nl(0.2 * kD, true);
-  nl.build(p.x, p.y, p.r);
+  ListedBed bed(n);
+  ParticleArrays& p = bed.p;
+  NeighbourList& nl = bed.nl;
   for (auto _ : state) {
     nl.build(p.x, p.y, p.r);
     benchmark::DoNotOptimize(nl.partner().data());
@@ -87,9 +95,9 @@ BENCHMARK(NeighbourListBuild)->Arg(1000)->Arg(64000);
 
 void WallForcesOfCandidates(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  ParticleArrays p = dense_bed(n);
-  NeighbourList nl(0.2 * kD, true);
-  nl.build(p.x, p.y, p.r);
+  ListedBed bed(n);
+  ParticleArrays& p = bed.p;
+  NeighbourList& nl = bed.nl;
   WallGeometry g;
   g.floor = g.left = g.right = true;
   g.y_floor = 0.01 * kD, g.width = 50 * 0.99 * kD + 0.6 * kD, g.top = 1;
