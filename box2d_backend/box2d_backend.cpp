@@ -1,7 +1,9 @@
 #include "box2d_backend/box2d_backend.h"
 
+#include <cmath>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include <box2d/b2_contact.h>
 #include <box2d/b2_world.h>
@@ -51,6 +53,11 @@ std::unique_ptr<b2World> make_world(const Box2DPlan& plan) {
   return world;
 }
 
+std::string overlap_rule(double max_fraction, long interval) {
+  return "deepest contact penetration (manifold separation) / smaller disc diameter > " + std::to_string(max_fraction) +
+         ", every " + std::to_string(interval) + " steps";
+}
+
 class Box2DBackend final : public Backend {
  public:
   Box2DBackend(const Scene& s, int threads)
@@ -61,7 +68,9 @@ class Box2DBackend final : public Backend {
         container_(*world_, s, plan_),  // the container is created first, then the particles
         particles_(create_particle_bodies(*world_, s, initial_particles(s), plan_)),
         threads_requested_(threads),
-        ignored_(ignored_fields_json(s)) {
+        ignored_(ignored_fields_json(s)),
+        max_overlap_(s.box2d.max_overlap_fraction),
+        overlap_interval_(s.box2d.overlap_check_interval) {
     update_listener();
   }
 
@@ -78,6 +87,7 @@ class Box2DBackend final : public Backend {
     ++steps_;
     if (recording_ && container_.present()) recorder_.finish_step(*container_.body(), plan_.units, plan_.h, loads_);
     if (!failure_) check_particles();
+    if (!failure_ && steps_ % overlap_interval_ == 0) check_overlaps();
   }
 
   const NumericalFailure* failure() const override { return failure_ ? &*failure_ : nullptr; }
@@ -121,6 +131,7 @@ class Box2DBackend final : public Backend {
     j["container"]["reported_vy"] = "the velocity the kinematic body moved with over the last step";
     j["threads"] = {{"requested", threads_requested_}, {"used", 1}, {"why", "Box2D 2.4.1 is single-threaded"}};
     j["failure_check"] = check_.to_json();
+    j["failure_check"]["overlap"] = overlap_rule(max_overlap_, overlap_interval_);
     j["ignored_fields"] = ignored_;
     j["steps_taken"] = steps_;
     return j;
@@ -156,6 +167,42 @@ class Box2DBackend final : public Backend {
     }
   }
 
+  /// Rigid contacts should not interpenetrate beyond Box2D's slop; a deep penetration means the
+  /// solver did not converge (too coarse a step, too deep a stack, too large a mass ratio) and the
+  /// bed's packing and forces are wrong although the run looks fine. Scanned from the contact
+  /// manifolds every overlap_check_interval steps (found by the stability map, docs/stability.md).
+  void check_overlaps() {
+    double worst = 0;
+    int worst_i = -1;
+    for (b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
+      if (!c->IsTouching()) continue;
+      const b2Manifold* m = c->GetManifold();
+      if (m->pointCount == 0) continue;
+      b2WorldManifold wm;
+      c->GetWorldManifold(&wm);
+      double sep = 0;
+      for (int k = 0; k < m->pointCount; ++k) sep = std::min(sep, static_cast<double>(wm.separations[k]));
+      if (sep >= 0) continue;
+      // The smaller disc diameter of the pair (walls are boxes, not discs).
+      double d = INFINITY;
+      int who = -1;
+      for (const b2Fixture* f : {c->GetFixtureA(), c->GetFixtureB()})
+        if (f->GetShape()->GetType() == b2Shape::e_circle) {
+          double df = 2 * plan_.units.length_si(f->GetShape()->m_radius);
+          if (df < d) d = df, who = static_cast<int>(const_cast<b2Body*>(f->GetBody())->GetUserData().pointer);  // 2.4.1: no const accessor
+        }
+      if (!std::isfinite(d)) continue;
+      const double frac = -plan_.units.length_si(sep) / d;
+      if (frac > worst) worst = frac, worst_i = who;
+    }
+    if (worst > max_overlap_) {
+      std::ostringstream msg;
+      msg << "box2d: contact penetration " << worst << " of the smaller diameter exceeds box2d.max_overlap_fraction = "
+          << max_overlap_ << " (solver not converged: raise box2d.steps_per_cycle or the iterations)";
+      failure_ = NumericalFailure{"overlap", steps_, worst_i, worst, msg.str()};
+    }
+  }
+
   Box2DPlan plan_;
   ContainerMotion motion_;
   FailureCheck check_;
@@ -172,6 +219,8 @@ class Box2DBackend final : public Backend {
   long steps_ = 0;
   int threads_requested_ = 1;
   json ignored_;
+  double max_overlap_ = 0.1;
+  long overlap_interval_ = 4;
 };
 
 }  // namespace
@@ -191,6 +240,7 @@ json describe_box2d(const Scene& scene) {
   j["wall_loads"] = wall_load_definition();
   j["threads"] = {{"used", 1}, {"why", "Box2D 2.4.1 is single-threaded"}};
   j["failure_check"] = FailureCheck(scene).to_json();
+  j["failure_check"]["overlap"] = overlap_rule(scene.box2d.max_overlap_fraction, scene.box2d.overlap_check_interval);
   j["ignored_fields"] = ignored_fields_json(scene);
   return j;
 }

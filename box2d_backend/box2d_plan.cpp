@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include <box2d/b2_common.h>
 
 #include "contact/contact_law.h"
 #include "contact/linear_contact.h"
+#include "util/spec_error.h"
 
 namespace shaker::box2d {
 
@@ -26,6 +28,21 @@ bool has_wall_fixtures(const ContainerSpec& c) { return c.present && (c.floor ||
 
 }  // namespace
 
+void check_box2d_time_step(const Scene& s, double dt) {
+  if (dt <= kMaxBox2DDt * (1 + 1e-9) || s.allow_unstable) return;
+  std::ostringstream m;
+  if (s.vibration.active()) {
+    const long min_spc = static_cast<long>(std::ceil(1.0 / s.vibration.frequency / kMaxBox2DDt - 1e-9));
+    m << "dt = " << dt << " s (" << s.box2d.steps_per_cycle << " steps per cycle at " << s.vibration.frequency
+      << " Hz) exceeds " << kMaxBox2DDt << " s, beyond which the stability map found Box2D silently wrong "
+      << "(docs/stability.md); allowed: steps_per_cycle >= " << min_spc << ", or pass --allow-unstable";
+    throw SpecError("/box2d/steps_per_cycle", m.str());
+  }
+  m << "static_dt = " << dt << " s exceeds " << kMaxBox2DDt << " s, beyond which the stability map found Box2D "
+    << "silently wrong (docs/stability.md); allowed: static_dt <= " << kMaxBox2DDt << ", or pass --allow-unstable";
+  throw SpecError("/box2d/static_dt", m.str());
+}
+
 Box2DPlan plan_box2d(const Scene& s) {
   Box2DPlan p;
   const double d = s.particles.d_mean();
@@ -40,6 +57,7 @@ Box2DPlan plan_box2d(const Scene& s) {
     p.dt = s.box2d.static_dt;
     p.dt_source = "box2d.static_dt (the container does not vibrate)";
   }
+  check_box2d_time_step(s, p.dt);
   p.h = static_cast<float>(p.units.time(p.dt));
   p.velocity_iterations = s.box2d.velocity_iterations;
   p.position_iterations = s.box2d.position_iterations;

@@ -26,6 +26,7 @@ ParticleBodies create_particle_bodies(b2World& world, const Scene& s, const std:
     bd.allowSleep = false;
     bd.awake = true;
     bd.bullet = false;
+    bd.userData.pointer = out.body.size();  // the particle's index, for failure messages
     b2Body* body = world.CreateBody(&bd);
 
     b2CircleShape circle;

@@ -130,7 +130,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
     buffers_.assign(static_cast<std::size_t>(threads_), std::vector<double>(3 * n, 0.0));
     thread_loads_.assign(static_cast<std::size_t>(threads_), WallLoads{});
   }
-  nl_.build(p_.x, p_.y, p_.r);
+  if (!nl_.build(p_.x, p_.y, p_.r)) throw SpecError("/particles", "non-finite initial particle position");
   compute_forces();  // forces at t = 0 for the first half kick
 }
 
@@ -270,7 +270,15 @@ void NativeBackend::step() {
     }
   }
   t_ = static_cast<double>(++steps_) * dt;  // from the step count: no accumulated round-off
-  if (moved) nl_.build(p_.x, p_.y, p_.r);
+  if (moved && !nl_.build(p_.x, p_.y, p_.r)) {
+    // Between two guard checks the state blew up to non-finite positions: stop now, before a
+    // force pass runs on a list that no longer describes the particles.
+    NumericalFailure f;
+    f.kind = "nan", f.step = steps_, f.value = NAN;
+    f.message = "non-finite position at a neighbour-list rebuild (the state blew up between guard checks; time step too large?)";
+    failure_ = f;
+    return;
+  }
   compute_forces();
   // Second half kick with the new forces.
   if (nt == 1) {

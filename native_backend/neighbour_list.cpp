@@ -15,24 +15,27 @@ bool NeighbourList::needs_rebuild(const std::vector<double>& x, const std::vecto
   return false;
 }
 
-void NeighbourList::build(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r) {
+bool NeighbourList::build(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r) {
   const std::size_t n = x.size();
-  ++rebuilds_;
   double r_max = 0, xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
   for (std::size_t i = 0; i < n; ++i) {
     r_max = std::max(r_max, r[i]);
     xmin = std::min(xmin, x[i]), xmax = std::max(xmax, x[i]);
     ymin = std::min(ymin, y[i]), ymax = std::max(ymax, y[i]);
   }
+  if (!std::isfinite(xmin) || !std::isfinite(xmax) || !std::isfinite(ymin) || !std::isfinite(ymax) ||
+      !std::isfinite(xmax - xmin) || !std::isfinite(ymax - ymin))
+    return false;
+  for (std::size_t i = 0; i < n; ++i)  // min/max skip NaN, so test each position too
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i])) return false;
+  ++rebuilds_;
   // Cell size >= the largest cutoff, so all partners lie in the 3x3 block around a particle.
   // Cap the grid size: a few particles flung far away must not allocate a huge grid.
   double cell = 2 * r_max + skin_;
-  auto dim = [&](double lo, double hi) { return static_cast<long>(std::floor((hi - lo) / cell)) + 1; };
-  long nx = dim(xmin, xmax), ny = dim(ymin, ymax);
-  while (nx * ny > static_cast<long>(4 * n + 64)) {
-    cell *= 1.5;
-    nx = dim(xmin, xmax), ny = dim(ymin, ymax);
-  }
+  // Sized in double: a blown-up but finite state can span more cells than a long holds.
+  auto dim = [&](double lo, double hi) { return std::floor((hi - lo) / cell) + 1; };
+  while (dim(xmin, xmax) * dim(ymin, ymax) > static_cast<double>(4 * n + 64)) cell *= 1.5;
+  const long nx = static_cast<long>(dim(xmin, xmax)), ny = static_cast<long>(dim(ymin, ymax));
   const long cells = nx * ny;
   cell_start_.assign(static_cast<std::size_t>(cells + 1), 0);
   cell_of_.resize(n);
@@ -93,6 +96,7 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
     std::fill(i_.begin() + start_[i], i_.begin() + start_[i + 1], static_cast<std::int32_t>(i));
   x_ref_ = x;
   y_ref_ = y;
+  return true;
 }
 
 std::size_t NeighbourList::bytes() const {

@@ -14,8 +14,10 @@ class NeighbourList {
   /// skin: extra gap (m) kept in the list; keep_history: store one double per pair.
   NeighbourList(double skin, bool keep_history) : skin_(skin), keep_history_(keep_history) {}
 
-  /// Rebuilds from positions and radii, carrying the history of pairs that stay listed.
-  void build(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r);
+  /// Rebuilds from positions and radii, carrying the history of pairs that stay listed. Returns
+  /// false, leaving the list as it was, when a position is not finite (a blown-up state must end
+  /// the run as a numerical failure, not size a grid from infinities).
+  bool build(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r);
   /// True when some particle moved more than skin/2 since the last build.
   bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const;
 

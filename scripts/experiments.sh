@@ -4,6 +4,9 @@
 #
 # Usage: scripts/experiments.sh [--tier full|quick] [--jobs N] [--backend B] [--only NAME[,NAME...]] [--out DIR] [--no-report]
 #   full   (default) every experiment at its stated cycles and seeds (README: measured times).
+#          work_precision runs with --allow-unstable (its coarse Box2D points are past the step guard);
+#          its bench times come from scripts/work_precision_times.sh. The stability map is separate:
+#          shaker stability experiments/stability.json --out results/stability (docs/stability.md).
 #   quick  every point of every experiment at 1 warm-up and 2 measured cycles (settled for 0.02-0.1 s),
 #          into runs/quick/ (not committed). A smoke test of the whole chain, run by ctest (label slow):
 #          the report gives no verdict below 200 measured cycles per seed.
@@ -22,7 +25,7 @@ while [[ $# -gt 0 ]]; do
     --only) only="$2"; shift 2 ;;
     --out) out_override="$2"; shift 2 ;;
     --no-report) report=0; shift ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "experiments.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
 done
@@ -44,12 +47,19 @@ trap 'rm -rf "$bin_dir"' EXIT
 bin=$bin_dir/shaker
 cp "$src" "$bin"
 
-names=(contact_models restitution friction fig1_aspect fig2_width fig2_depth fig3_amplitude box2d_length_unit)
+names=(contact_models restitution friction fig1_aspect fig2_width fig2_depth fig3_amplitude box2d_length_unit work_precision)
 [[ -n "$only" ]] && IFS=, read -r -a names <<<"$only"
 for name in "${names[@]}"; do
   spec=experiments/$name.json
   [[ -f "$spec" ]] || { echo "experiments.sh: no experiment $spec" >&2; exit 2; }
   args=(run "$spec" --out "$out/$name" --jobs "$jobs" "${extra[@]}")
+  if [[ $name == work_precision ]]; then
+    # The study runs Box2D deliberately past its step guard (250-1000 steps per cycle) to show the
+    # error there (docs/work_precision.md). Its quick tier runs the native points only: the finest
+    # Box2D settings cost minutes even at 2 cycles, and Box2D's chain is smoke-tested by the others.
+    args+=(--allow-unstable)
+    [[ $tier == quick && -z "$backend" ]] && args+=(--backend native)
+  fi
   if [[ -n "$backend" ]]; then
     # An experiment without a point on that backend is skipped, not an error.
     "$bin" run "$spec" --backend "$backend" --dry-run >/dev/null 2>&1 || { echo "$name: no $backend point, skipped"; continue; }

@@ -15,6 +15,8 @@
 #include "run/measure_loop.h"
 #include "run/run.h"
 #include "scene/scene_json.h"
+#include "native_backend/native_backend.h"
+#include "util/numerical_error.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -33,6 +35,8 @@ int command_bench(const BenchArgs& a) {
   nlohmann::json spec = load_json_file(file);
   for (const auto& s : a.sets) apply_override(spec, s);
   Scene scene = parse_scene(spec);
+  scene.allow_unstable = a.allow_unstable;
+  if (a.backend == "native") check_native_time_step(scene);
   if (!scene.vibration.active()) throw SpecError("/vibration", "bench needs a vibrated scene (whole cycles are timed)");
   const BackendEntry& entry = find_backend(a.backend, "--backend");
   auto backend = entry.create(scene, a.threads);
@@ -43,6 +47,12 @@ int command_bench(const BenchArgs& a) {
   for (long k = 0; k < std::lround(std::max(scene.run.settle.min_time, 0.05) / backend->dt()); ++k) backend->step();
   backend->start_vibration();
   for (long k = 0; k < 2 * spc; ++k) backend->step();
+  // A run that a guard stopped is not timed: its steps would be no-ops.
+  auto stop_if_failed = [&]() {
+    if (const NumericalFailure* f = backend->failure())
+      throw NumericalError("bench: the " + entry.name + " backend stopped at step " + std::to_string(f->step) + ": " + f->message);
+  };
+  stop_if_failed();
 
   auto time_cycles = [&](bool with_observers) {
     std::vector<std::unique_ptr<Observer>> observers;
@@ -58,6 +68,7 @@ int command_bench(const BenchArgs& a) {
     MeasureLoop loop(*backend, observers, spc);
     loop.run(a.cycles, &contacts);
     double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    stop_if_failed();
     backend->record_wall_loads(false);
     Timing t;
     t.steps = a.cycles * spc;

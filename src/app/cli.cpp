@@ -7,6 +7,8 @@
 #include "app/backend_table.h"
 #include "app/commands.h"
 #include "app/precision_command.h"
+#include "app/stability_command.h"
+#include "util/numerical_error.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -50,6 +52,7 @@ int cli_main(int argc, char** argv) {
   bench_cmd->add_option("--threads", bench.threads, "Threads")->check(CLI::Range(1, 256));
   bench_cmd->add_option("--set", bench.sets, "Override a spec field: json.path=value (repeatable)");
   bench_cmd->add_flag("--json", bench.json, "Print the figures as JSON");
+  bench_cmd->add_flag("--allow-unstable", bench.allow_unstable, "Time a step above the stable bound (native) or the step guard (Box2D)");
 
 
   PrecisionArgs precision;
@@ -61,6 +64,16 @@ int cli_main(int argc, char** argv) {
   precision_cmd->add_option("--repeat", precision.repeat, "Timed runs per case (the minimum is kept)")
       ->check(CLI::Range(1, 1000));
   precision_cmd->add_flag("--json", precision.json, "Print the figures as JSON");
+
+  StabilityArgs stability;
+  auto* stability_cmd = app.add_subcommand(
+      "stability", "Stability map: run stress cases and classify each by oracles independent of the backend's guards");
+  stability_cmd->add_option("spec", stability.spec, "Stability spec")->capture_default_str();
+  stability_cmd->add_option("--out", stability.out, "Output directory")->capture_default_str();
+  stability_cmd->add_option("--only", stability.only, "Comma-separated case names (default: every case)");
+  stability_cmd->add_option("--jobs", stability.jobs, "Cases run in parallel (default: all cores)")->check(CLI::Range(1, 256));
+  stability_cmd->add_flag("--dry-run", stability.dry_run, "List the cases and exit");
+  stability_cmd->add_flag("--quiet", stability.quiet, "No progress on stderr");
 
   ReportArgs report;
   auto* report_cmd = app.add_subcommand("report", "Merge finished runs into an HTML/Markdown/CSV comparison report");
@@ -79,9 +92,13 @@ int cli_main(int argc, char** argv) {
     if (*bench_cmd) return command_bench(bench);
     if (*report_cmd) return command_report(report);
     if (*precision_cmd) return command_precision(precision);
+    if (*stability_cmd) return command_stability(stability);
   } catch (const SpecError& e) {
     std::cerr << "shaker: error: " << e.what() << "\n";
     return kExitBadInput;
+  } catch (const NumericalError& e) {
+    std::cerr << "shaker: numerical failure: " << e.what() << "\n";
+    return kExitNumerical;
   } catch (const std::exception& e) {
     std::cerr << "shaker: internal error: " << e.what() << "\n";
     return kExitInternal;

@@ -10,6 +10,7 @@
 #include "app/backend_table.h"
 #include "app/cli.h"
 #include "app/run_summary.h"
+#include "box2d_backend/box2d_plan.h"
 #include "native_backend/native_backend.h"
 #include "run/run.h"
 #include "run/sweep.h"
@@ -32,6 +33,7 @@ Scene prepare_scene(const SweepPoint& p, bool multi, bool allow_unstable) {
     Scene s = parse_scene(p.spec);
     s.allow_unstable = allow_unstable;
     if (s.backend == "native") check_native_time_step(s);
+    if (s.backend == "box2d") (void)box2d::plan_box2d(s);  // its time-step check and derived settings
     return s;
   } catch (const SpecError& e) {
     if (!multi) throw;

@@ -23,7 +23,7 @@ struct BenchArgs {
   std::string spec, backend = "native";
   std::vector<std::string> sets;
   int cycles = 2, repeat = 3, threads = 1;
-  bool json = false;
+  bool json = false, allow_unstable = false;
 };
 
 struct ReportArgs {

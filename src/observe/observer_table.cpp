@@ -9,6 +9,7 @@
 #include "observe/displacement_field.h"
 #include "observe/momentum_closure.h"
 #include "observe/observer.h"
+#include "observe/stability_audit.h"
 #include "observe/wall_contacts.h"
 #include "observe/wall_shear.h"
 
@@ -33,6 +34,7 @@ const ObserverRow kObserverTable[] = {
     {"wall_contacts", make<WallContacts>},
     {"bed_state", make<BedState>},
     {"momentum_closure", make<MomentumClosure>},
+    {"stability_audit", make<StabilityAudit>},
 };
 
 }  // namespace

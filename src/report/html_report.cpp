@@ -48,6 +48,30 @@ code { background: #f3f3f3; padding: 0 0.2em; }
 .note { color: #555; }
 )";
 
+/// A figure after its heading: why it is empty, the panels, the caption, its data files and tables.
+std::string figure_body(const Figure& f) {
+  std::string h;
+  if (!f.empty_reason.empty()) h += "<p class=\"skipped\">" + html_inline(f.empty_reason) + "</p>\n";
+  if (!f.panels.empty()) {
+    h += "<div class=\"panels\">\n";
+    for (const auto& p : f.panels) {
+      h += "<div class=\"panel\">";
+      if (!p.svg.empty()) h += p.svg;
+      else h += "<p>" + html_inline(p.title) + "</p><p class=\"skipped\">plot skipped: " + html_inline(p.skipped) + "</p>";
+      h += "</div>\n";
+    }
+    h += "</div>\n";
+  }
+  if (f.empty_reason.empty() && !f.caption.empty()) h += "<p class=\"note\">" + html_inline(f.caption) + "</p>\n";
+  if (!f.csv_files.empty()) {
+    h += "<p class=\"note\">Data:";
+    for (const auto& c : f.csv_files) h += " <code>" + html_inline(c) + "</code>";
+    h += "</p>\n";
+  }
+  for (const auto& t : f.tables) h += html_table(t);
+  return h;
+}
+
 }  // namespace
 
 std::string html_inline(const std::string& s) { return pairs(pairs(escape(s), "**", "strong"), "`", "code"); }
@@ -75,6 +99,8 @@ std::string html_report(const ReportContent& rc) {
   h += "<p>Sections: <a href=\"#configurations\">configurations</a> · <a href=\"#points\">scene points</a> · "
        "<a href=\"#contact-models\">contact-model table</a> · <a href=\"#claims\">claims</a>";
   for (const auto& f : rc.figures) h += " · <a href=\"#" + f.id + "\">" + html_inline(f.title.substr(0, f.title.find(':'))) + "</a>";
+  h += " · <a href=\"#" + rc.work_precision.figure.id + "\">work-precision</a>";
+  if (!rc.stability.empty()) h += " · <a href=\"#stability\">stability map</a>";
   h += " · <a href=\"#inputs\">inputs</a></p>\n";
 
   h += "<h2 id=\"configurations\">Configurations</h2>\n" + html_table(rc.configurations);
@@ -85,26 +111,16 @@ std::string html_report(const ReportContent& rc) {
   h += "<h2 id=\"claims\">Claims</h2>\n<p>" + html_inline(rc.claims_note) + "</p>\n";
   if (rc.claims_defined) h += html_table(rc.claims);
 
-  for (const auto& f : rc.figures) {
-    h += "<h2 id=\"" + f.id + "\">" + html_inline(f.title) + "</h2>\n";
-    if (!f.empty_reason.empty()) h += "<p class=\"skipped\">" + html_inline(f.empty_reason) + "</p>\n";
-    if (!f.panels.empty()) {
-      h += "<div class=\"panels\">\n";
-      for (const auto& p : f.panels) {
-        h += "<div class=\"panel\">";
-        if (!p.svg.empty()) h += p.svg;
-        else h += "<p>" + html_inline(p.title) + "</p><p class=\"skipped\">plot skipped: " + html_inline(p.skipped) + "</p>";
-        h += "</div>\n";
-      }
-      h += "</div>\n";
-    }
-    if (f.empty_reason.empty() && !f.caption.empty()) h += "<p class=\"note\">" + html_inline(f.caption) + "</p>\n";
-    if (!f.csv_files.empty()) {
-      h += "<p class=\"note\">Data:";
-      for (const auto& c : f.csv_files) h += " <code>" + html_inline(c) + "</code>";
-      h += "</p>\n";
-    }
-    for (const auto& t : f.tables) h += html_table(t);
+  for (const auto& f : rc.figures) h += "<h2 id=\"" + f.id + "\">" + html_inline(f.title) + "</h2>\n" + figure_body(f);
+  const Figure& wp = rc.work_precision.figure;
+  h += "<h2 id=\"" + wp.id + "\">" + html_inline(wp.title) + "</h2>\n";
+  for (const auto& n : rc.work_precision.notes) h += "<p>" + html_inline(n) + "</p>\n";
+  h += figure_body(wp);
+  if (!rc.work_precision.defaults_note.empty()) h += "<p>" + html_inline(rc.work_precision.defaults_note) + "</p>\n";
+  for (const auto& m : rc.stability) {
+    h += "<h2 id=\"stability\">Stability map</h2>\n";
+    for (const auto& n : m.notes) h += "<p>" + html_inline(n) + "</p>\n";
+    h += "<div class=\"plot\">" + m.svg + "</div>\n" + html_table(m.table);
   }
   h += "<h2 id=\"inputs\">Inputs</h2>\n" + html_table(rc.inputs);
   h += "<h2>Skipped</h2>\n" + (rc.skipped.rows.empty() ? std::string("<p>None.</p>\n") : html_table(rc.skipped));

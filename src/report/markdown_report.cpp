@@ -4,6 +4,26 @@
 
 namespace shaker::report {
 
+namespace {
+
+/// A figure after its heading: why it is empty or its caption, its data files, skipped plots, tables.
+std::string figure_body(const Figure& f) {
+  std::string md;
+  if (!f.empty_reason.empty()) md += f.empty_reason + "\n\n";
+  else if (!f.caption.empty()) md += f.caption + "\n\n";
+  if (!f.csv_files.empty()) {
+    md += "Data:";
+    for (const auto& c : f.csv_files) md += " `" + c + "`";
+    md += "\n\n";
+  }
+  for (const auto& p : f.panels)
+    if (!p.skipped.empty()) md += "- " + p.title + ": plot skipped (" + p.skipped + ")\n";
+  for (const auto& t : f.tables) md += markdown_table(t);
+  return md + "\n";
+}
+
+}  // namespace
+
 std::string markdown_report(const ReportContent& rc) {
   std::string md = "# shaker report\n\n";
   for (const auto& s : rc.summary) md += s + "\n\n";
@@ -18,19 +38,15 @@ std::string markdown_report(const ReportContent& rc) {
   md += "## Claims\n\n" + rc.claims_note + "\n\n";
   if (rc.claims_defined) md += markdown_table(rc.claims);
 
-  for (const auto& f : rc.figures) {
-    md += "## " + f.title + "\n\n";
-    if (!f.empty_reason.empty()) md += f.empty_reason + "\n\n";
-    else if (!f.caption.empty()) md += f.caption + "\n\n";
-    if (!f.csv_files.empty()) {
-      md += "Data:";
-      for (const auto& c : f.csv_files) md += " `" + c + "`";
-      md += "\n\n";
-    }
-    for (const auto& p : f.panels)
-      if (!p.skipped.empty()) md += "- " + p.title + ": plot skipped (" + p.skipped + ")\n";
-    for (const auto& t : f.tables) md += markdown_table(t);
-    md += "\n";
+  for (const auto& f : rc.figures) md += "## " + f.title + "\n\n" + figure_body(f);
+  md += "## " + rc.work_precision.figure.title + "\n\n";
+  for (const auto& n : rc.work_precision.notes) md += n + "\n\n";
+  md += figure_body(rc.work_precision.figure);
+  if (!rc.work_precision.defaults_note.empty()) md += rc.work_precision.defaults_note + "\n\n";
+  for (const auto& m : rc.stability) {
+    md += "## Stability map\n\n";
+    for (const auto& n : m.notes) md += n + "\n\n";
+    md += "![stability map](" + m.svg_file + ")\n\n" + markdown_table(m.table);
   }
 
   md += "## Inputs\n\n" + markdown_table(rc.inputs);

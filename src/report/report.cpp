@@ -21,10 +21,13 @@ ReportSummary write_report(const std::vector<fs::path>& dirs, const fs::path& ou
   std::vector<OutputFile> files;
   ReportContent rc = build_content(rs, claims, gp, files);
   // Each plot also as a file (fig4_1.svg, ...), for documents that link images.
-  for (const auto& fig : rc.figures)
-    for (std::size_t k = 0; k < fig.panels.size(); ++k)
-      if (!fig.panels[k].svg.empty())
-        files.push_back({fig.id + "_" + std::to_string(k + 1) + ".svg", standalone_svg(fig.panels[k].svg)});
+  std::vector<const Figure*> figs;
+  for (const auto& fig : rc.figures) figs.push_back(&fig);
+  figs.push_back(&rc.work_precision.figure);
+  for (const Figure* fig : figs)
+    for (std::size_t k = 0; k < fig->panels.size(); ++k)
+      if (!fig->panels[k].svg.empty())
+        files.push_back({fig->id + "_" + std::to_string(k + 1) + ".svg", standalone_svg(fig->panels[k].svg)});
   files.push_back({"report.md", markdown_report(rc)});
   files.push_back({"report.html", html_report(rc)});
   fs::create_directories(out);

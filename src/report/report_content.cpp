@@ -34,7 +34,11 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
   rc.summary.push_back(std::to_string(rs.runs.size()) + " finished run(s) from " + std::to_string(rs.files_found) +
                        " result.json file(s) under " + inputs + " (" + std::to_string(rs.skipped.size()) + " skipped), in " +
                        std::to_string(rs.configs.size()) + " configuration(s) at " + std::to_string(rs.points.size()) +
-                       " scene point(s).");
+                       " scene point(s)." +
+                       (rs.work_precision.empty() ? std::string()
+                                                  : " " + std::to_string(rs.work_precision.size()) +
+                                                        " work-precision run(s) (under a `work_precision` directory) "
+                                                        "feed only the work-precision section."));
   rc.summary.push_back(
       rs.reference >= 0
           ? "Differences are taken from the paper's model, **" + rs.configs[0].label + "**, at the same scene point."
@@ -59,6 +63,14 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
     rc.inputs.rows.push_back({r.dir().string(), rs.configs[static_cast<std::size_t>(r.config)].label,
                               rs.points[static_cast<std::size_t>(r.point)].name, r.seed, r.status, fmt(run_cycles(r.result)),
                               r.result.contains("particles") ? r.result["particles"].dump() : "n/a"});
+  // Work-precision runs are settings of one bed, not configurations or points (docs/report.md §1).
+  for (const auto& r : rs.work_precision)
+    rc.inputs.rows.push_back({r.dir().string(), "work-precision (" + r.backend + ")", "—", r.seed, r.status,
+                              fmt(run_cycles(r.result)), r.result.contains("particles") ? r.result["particles"].dump() : "n/a"});
+  if (!rs.work_precision.empty())
+    rc.inputs.caption = "Runs under a `work_precision` directory (configuration \"work-precision\", point —) are not "
+                        "configurations or scene points: they feed only the work-precision section, not the tables, "
+                        "figures or claims.";
   rc.skipped.header = {"result.json", "reason"};
   for (const auto& s : rs.skipped) rc.skipped.rows.push_back({s.file.string(), s.reason});
 
@@ -117,6 +129,8 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
   rc.figures.push_back(width_depth_figure(rs, gp, files));
   rc.figures.push_back(amplitude_figure(rs, gp, files));
   rc.figures.push_back(phase_figure(rs, gp, files));
+  rc.work_precision = work_precision_section(rs, gp, files);
+  rc.stability = stability_section(rs, files);
   for (const auto& f : files) rc.data_files.push_back(f.name);
   return rc;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The report's content, computed once from the runs and rendered twice (report.md, report.html):
 // inputs, configurations and scene points, the contact-model headline table, the claims and
-// Figs. 1-4. Also collects the CSV files.
+// Figs. 1-4, then the bed-level work-precision section. Also collects the CSV files.
 
 #include <string>
 #include <vector>
@@ -11,6 +11,8 @@
 #include "report/gnuplot_svg.h"
 #include "report/result_set.h"
 #include "report/table.h"
+#include "report/stability_section.h"
+#include "report/work_precision_section.h"
 
 namespace shaker::report {
 
@@ -25,6 +27,8 @@ struct ReportContent {
   bool claims_defined = false;
   Table claims;
   std::vector<Figure> figures;
+  WorkPrecisionSection work_precision;  ///< after the figures
+  std::vector<StabilityMap> stability;  ///< after work-precision (one per stability map among the inputs)
   std::vector<std::string> data_files;  ///< CSV files written beside the report
 };
 

@@ -16,6 +16,12 @@ using nlohmann::json;
 
 bool is_finished_status(const std::string& s) { return s == "ok" || s == "suspect" || s == "unsettled"; }
 
+bool is_work_precision_path(const fs::path& file) {
+  for (const auto& part : file.parent_path())
+    if (part == "work_precision") return true;
+  return false;
+}
+
 const std::vector<int>& ResultSet::runs_at(int config, int point) const {
   static const std::vector<int> none;
   auto it = cells_.find({config, point});
@@ -77,7 +83,15 @@ std::string backend_settings(const json& source, const std::string& backend) {
   return out;
 }
 
-void collect_files(const fs::path& input, const fs::path& exclude, std::vector<fs::path>& out) {
+/// A directory holding stability.json is a stability map (docs/stability.md): its runs are cases of
+/// the map, not configurations or scene points, so only its summary is read.
+bool is_stability_dir(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "stability.json", ec);
+}
+
+void collect_files(const fs::path& input, const fs::path& exclude, std::vector<fs::path>& out,
+                   std::vector<fs::path>& stability) {
   std::error_code ec;
   if (!fs::exists(input, ec)) throw SpecError(input.string(), "no such file or directory");
   if (fs::is_regular_file(input, ec)) {
@@ -85,11 +99,20 @@ void collect_files(const fs::path& input, const fs::path& exclude, std::vector<f
     return;
   }
   const fs::path ex = exclude.empty() ? fs::path() : fs::weakly_canonical(exclude, ec);
+  if (is_stability_dir(input)) {
+    stability.push_back(input / "stability.json");
+    return;
+  }
   for (fs::recursive_directory_iterator it(input, fs::directory_options::skip_permission_denied, ec), end;
        it != end; it.increment(ec)) {
     if (ec) break;
     if (!ex.empty() && it->is_directory(ec) && fs::weakly_canonical(it->path(), ec) == ex) {
       it.disable_recursion_pending();  // the report's own output is not an input
+      continue;
+    }
+    if (it->is_directory(ec) && is_stability_dir(it->path())) {
+      stability.push_back(it->path() / "stability.json");
+      it.disable_recursion_pending();
       continue;
     }
     if (it->path().filename() == "result.json" && it->is_regular_file(ec)) out.push_back(it->path());
@@ -149,13 +172,14 @@ ResultSet load_result_set(const std::vector<fs::path>& dirs, const fs::path& exc
   ResultSet rs;
   rs.inputs = dirs;
   std::vector<fs::path> files;
-  for (const auto& d : dirs) collect_files(d, exclude, files);
+  for (const auto& d : dirs) collect_files(d, exclude, files, rs.stability_maps);
   std::sort(files.begin(), files.end());
   files.erase(std::unique(files.begin(), files.end()), files.end());
   rs.files_found = files.size();
 
   std::map<std::string, int> config_index, point_index;
   std::map<std::tuple<int, int, std::string>, fs::path> seen;  // duplicate (config, point, seed)
+  std::map<std::string, fs::path> seen_wp;                        // duplicate work-precision spec
   std::vector<Configuration> configs;
   std::vector<ScenePoint> points;
   for (const auto& f : files) {
@@ -184,6 +208,20 @@ ResultSet load_result_set(const std::vector<fs::path>& dirs, const fs::path& exc
                             ? r["contact_model"].get<std::string>() : std::string("?");
     run.seed = seed_text(r);
     const json source = r.contains("/spec/source"_json_pointer) ? r["/spec/source"_json_pointer] : json::object();
+    if (is_work_precision_path(f)) {
+      // The whole spec (with its seed and backend blocks) is the setting; the description is free text.
+      json key = source;
+      if (key.is_object()) key.erase("description");
+      const std::string k = run.backend + "|" + run.contact_model + "|" + key.dump();
+      if (auto s = seen_wp.find(k); s != seen_wp.end()) {
+        rs.skipped.push_back({f, "duplicate of " + s->second.string() + " (same work-precision setting and seed)"});
+        continue;
+      }
+      seen_wp[k] = f;
+      run.result = std::move(r);
+      rs.work_precision.push_back(std::move(run));
+      continue;
+    }
 
     Configuration c;
     c.backend = run.backend;

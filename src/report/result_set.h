@@ -4,6 +4,8 @@
 //   configuration = backend + contact model (+ the run's own backend-settings block, if any),
 //   scene point   = the spec minus backend, contact_model, seed, description and backend settings,
 // so the runs of one configuration at one scene point are the seeds (replicates) of that point.
+// Runs under a directory named `work_precision` are set aside (`work_precision`): they are one scene
+// on ladders of each backend's accuracy knobs, read only by the work-precision section.
 
 #include <filesystem>
 #include <map>
@@ -56,6 +58,12 @@ class ResultSet {
   std::vector<Configuration> configs;  ///< the reference first, then by label
   std::vector<ScenePoint> points;
   int reference = -1;                  ///< index into configs, or -1 without native/paper_linear runs
+  /// Finished runs under a `work_precision` directory (is_work_precision_path): not configurations
+  /// or scene points (each knob setting would become one, and reach the tables and claims); only the
+  /// work-precision section reads them. config and point stay -1.
+  std::vector<RunRecord> work_precision;
+  /// stability.json files of stability maps found among the inputs (their case runs are not read).
+  std::vector<std::filesystem::path> stability_maps;
   std::size_t files_found = 0;
 
   /// Indices into `runs` of the seeds of (config, point), ordered by seed; empty when there are none.
@@ -67,6 +75,9 @@ class ResultSet {
  private:
   std::map<std::pair<int, int>, std::vector<int>> cells_;
 };
+
+/// True when a directory component of `file` (as found, not resolved) is named "work_precision".
+bool is_work_precision_path(const std::filesystem::path& file);
 
 /// Loads and groups. A missing input path is a SpecError; unreadable or unfinished records are listed
 /// in `skipped`. Files under `exclude` (the report's own output) are ignored.

@@ -251,7 +251,8 @@ void parse_run(JsonObject o, Scene& s) {
 }
 
 const std::vector<std::string> kObservables = {"displacement_field", "convection", "wall_shear",
-                                               "wall_contacts",      "bed_state",  "momentum_closure"};
+                                               "wall_contacts",      "bed_state",  "momentum_closure",
+                                               "stability_audit"};
 
 void parse_native(JsonObject o, Scene& s) {
   NativeSettings& n = s.native;
@@ -272,6 +273,9 @@ void parse_box2d(JsonObject o, Scene& s) {
   b.length_unit = o.number("length_unit", Range::closed(1e-6, 1), b.length_unit);
   b.static_dt = o.number("static_dt", Range::open_closed(0, 1), b.static_dt);
   b.wall_thickness_over_d = o.number("wall_thickness_over_d", Range::closed(1, 1000), b.wall_thickness_over_d);
+  b.max_overlap_fraction = o.number("max_overlap_fraction", Range::open_closed(0, 1), b.max_overlap_fraction);
+  b.overlap_check_interval =
+      static_cast<int>(o.integer("overlap_check_interval", Range::closed(1, 1e6), b.overlap_check_interval));
   o.finish();
 }
 

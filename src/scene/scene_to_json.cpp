@@ -62,7 +62,9 @@ nlohmann::json scene_to_json(const Scene& s) {
                 {"position_iterations", s.box2d.position_iterations},
                 {"length_unit", s.box2d.length_unit},
                 {"static_dt", s.box2d.static_dt},
-                {"wall_thickness_over_d", s.box2d.wall_thickness_over_d}};
+                {"wall_thickness_over_d", s.box2d.wall_thickness_over_d},
+                {"max_overlap_fraction", s.box2d.max_overlap_fraction},
+                {"overlap_check_interval", s.box2d.overlap_check_interval}};
   if (s.box2d.restitution_threshold) j["box2d"]["restitution_threshold"] = *s.box2d.restitution_threshold;
   return j;
 }

@@ -15,15 +15,15 @@
 namespace shaker {
 namespace {
 
-void check_partition(const nlohmann::json& spec, const std::string& where) {
-  for (const auto& point : expand_sweep(spec, "")) {
-    Scene s = parse_scene(point.spec);
+void check_partition(const std::filesystem::path& file, const std::string& where) {
+  for (const auto& [id, spec] : test::experiment_scene_specs(file)) {
+    Scene s = parse_scene(spec);
     for (const auto& b : backend_table()) {
       auto used = b.used_fields(s), ignored = b.ignored_fields(s);
       std::set<std::string> u(used.begin(), used.end()), ig(ignored.begin(), ignored.end());
       for (const auto& leaf : s.leaves) {
         bool in_u = u.count(leaf) > 0, in_i = ig.count(leaf) > 0;
-        EXPECT_TRUE(in_u != in_i) << where << " " << point.id << " " << b.name << ": " << leaf
+        EXPECT_TRUE(in_u != in_i) << where << " " << id << " " << b.name << ": " << leaf
                                   << (in_u ? " both used and ignored" : " neither used nor ignored");
       }
       EXPECT_EQ(u.size() + ig.size(), s.leaves.size()) << where << " " << b.name;
@@ -33,7 +33,7 @@ void check_partition(const nlohmann::json& spec, const std::string& where) {
 
 TEST(FieldUsage, EveryBaselineLeafIsUsedOrIgnoredByEachBackend) {
   auto spec = test::read_json(test::source_dir() / "experiments/baseline.json");
-  check_partition(spec, "baseline");
+  check_partition(test::source_dir() / "experiments/baseline.json", "baseline");
   // Box2D ignores the springs and the dashpot of Table 1 (it derives e from them: reported).
   Scene s = parse_scene(spec);
   auto ignored = find_backend("box2d", "").ignored_fields(s);
@@ -45,7 +45,7 @@ TEST(FieldUsage, EveryBaselineLeafIsUsedOrIgnoredByEachBackend) {
 
 TEST(FieldUsage, EveryExperimentSpecPointIsPartitionedForEachBackend) {
   for (const auto& f : std::filesystem::directory_iterator(test::source_dir() / "experiments"))
-    if (f.path().extension() == ".json") check_partition(test::read_json(f.path()), f.path().filename().string());
+    if (f.path().extension() == ".json") check_partition(f.path(), f.path().filename().string());
 }
 
 }  // namespace

@@ -118,11 +118,11 @@ TEST(Box2DFields, ExperimentSpecsArePartitioned) {
     for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
       if (entry.path().extension() != ".json") continue;
       SCOPED_TRACE(entry.path().string());
-      json spec = load_json_file(entry.path().string());
       ++specs;
-      for (SweepPoint& p : expand_sweep(spec, "")) {
-        p.spec["backend"] = "box2d";
-        expect_partition(parse_scene(p.spec));
+      for (auto& [id, spec] : test::experiment_scene_specs(entry.path())) {
+        SCOPED_TRACE(id);
+        spec["backend"] = "box2d";
+        expect_partition(parse_scene(spec));
         ++points;
       }
     }

@@ -36,7 +36,7 @@ TEST(NativeNeighbourList, ListMatchesBruteForceOnRandomSets) {
   for (int i = 0; i < 500; ++i) x[i] = rng.uniform(0, 0.03), y[i] = rng.uniform(0, 0.02), r[i] = rng.uniform(4.5e-4, 5.5e-4);
   const double skin = 2e-4;
   native::NeighbourList nl(skin, true);
-  nl.build(x, y, r);
+  ASSERT_TRUE(nl.build(x, y, r));
   std::set<std::pair<int, int>> listed;
   for (int i = 0; i < 500; ++i)
     for (int k = nl.row_start()[i]; k < nl.row_start()[i + 1]; ++k) listed.insert({i, nl.partner()[k]});

@@ -2,6 +2,7 @@
 // Small synthetic result.json records for the report tests: a valid scene spec (so the report can
 // resolve W/d, a/d, Γ, μ_pw from it) and observable blocks whose values the test chooses.
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +93,59 @@ struct FakeRun {
                  (ix == 0 || ix == 3 ? "-2e-5" : "2e-5") + ",1e-6,1e-6\n";
       std::ofstream(dir / "displacement_field.csv") << csv;
     }
+  }
+};
+
+/// A work-precision record (docs/work_precision.md, "Bed-level work-precision"): the Table 1 bed's
+/// observables as smooth 72-bin profiles, shifted by test-chosen offsets so each error is known in
+/// closed form (a constant offset c on a force profile: RMS error |c|/Mg; KE × s: |s − 1|).
+struct FakeWpRun {
+  std::string backend = "native";
+  double fraction = 0.1;                             ///< native: time_step.fraction_of_contact_time
+  nlohmann::json box2d = nlohmann::json::object();   ///< Box2D: the spec's box2d block
+  int seed = 1;
+  double steps_per_cycle = 14270, dt_s = 3.504e-6, wall_time_s = 100, steps = 1e6;
+  double mg = 0.0128;                                ///< bed weight [N]
+  double floor_offset = 0, wall_offset = 0, ke_scale = 1;  ///< [N], [N], factor
+  double takeoff = 45, landing = 239, net = -3.7e-4, w = 6, h = 13, J = 0.3;  ///< J per wall
+  double frame_shift_deg = 0;  ///< bed_state frames at phase + shift (frames fall on whole steps)
+
+  nlohmann::json record() const {
+    nlohmann::json s = small_spec();
+    s["particles"]["count"] = 1000;
+    s["container"]["width_over_d"] = 50;
+    s["backend"] = backend;
+    s["seed"] = seed;
+    s["time_step"] = {{"fraction_of_contact_time", fraction}};
+    if (backend == "box2d" && !box2d.empty()) s["box2d"] = box2d;
+    nlohmann::json phase = nlohmann::json::array(), frames = phase, fl = phase, tg = phase, ke = phase, ci = phase;
+    for (int k = 0; k < 72; ++k) {
+      const double p = 2.5 + 5 * k, r = p * 3.14159265358979 / 180, pf = 5 * k + frame_shift_deg;
+      phase.push_back(p);
+      frames.push_back(pf);
+      fl.push_back(mg * (1 + 0.8 * std::sin(r)) + floor_offset);
+      tg.push_back(-0.03 * mg * (1 + std::cos(r)) + wall_offset);
+      ke.push_back(ke_scale * 1e-5 * (1.5 + std::sin(pf * 3.14159265358979 / 180)));
+      ci.push_back(nlohmann::json::array({tg.back().get<double>() - 1e-4, tg.back().get<double>() + 1e-4}));
+    }
+    nlohmann::json wall = {{"direction", "down"}, {"J_per_cycle", J}, {"w_over_d", w}, {"h_over_d", h},
+                           {"ci95", {{"J_per_cycle", nlohmann::json::array({J - 0.05, J + 0.05})}}}};
+    return {{"schema_version", 1}, {"status", "ok"}, {"backend", backend},
+            {"contact_model", backend == "native" ? "paper_linear" : "box2d_rigid_impulse"}, {"seed", seed},
+            {"particles", 1000}, {"dt_s", dt_s}, {"steps_per_cycle", steps_per_cycle}, {"steps", steps},
+            {"wall_time_s", wall_time_s},
+            {"spec", {{"source", s}, {"resolved", nlohmann::json::object()}}},
+            {"observables",
+             {{"wall_shear", {{"applicable", true}, {"cycles", 40}, {"bed_weight_N", mg}, {"phase_deg", phase},
+                              {"floor_N", fl}, {"tangential_N", tg}, {"tangential_ci95_N", ci}, {"net_tangential_N", net}}},
+              {"bed_state", {{"applicable", true}, {"cycles", 40}, {"phase_deg", frames}, {"profile", {{"ke_J", ke}}},
+                             {"takeoff_phase_deg", takeoff}, {"landing_phase_deg", landing}}},
+              {"convection", {{"applicable", true}, {"cycles", 40}, {"left", wall}, {"right", wall}}}}}};
+  }
+
+  void write(const std::filesystem::path& dir) const {
+    std::filesystem::create_directories(dir);
+    write_json(dir / "result.json", record());
   }
 };
 

@@ -6,6 +6,10 @@
 #include <random>
 #include <sys/wait.h>
 
+#include "app/stability_spec.h"
+#include "run/sweep.h"
+#include "scene/scene_json.h"
+
 namespace shaker::test {
 
 CommandResult run_shaker(const std::string& args) {
@@ -41,5 +45,16 @@ nlohmann::json read_json(const std::filesystem::path& file) {
 }
 
 std::filesystem::path source_dir() { return SHAKER_SOURCE_DIR; }
+
+std::vector<std::pair<std::string, nlohmann::json>> experiment_scene_specs(const std::filesystem::path& file) {
+  nlohmann::json j = load_json_file(file.string());
+  std::vector<std::pair<std::string, nlohmann::json>> out;
+  if (j.contains("base") && j.contains("cases")) {
+    for (const auto& c : parse_stability_spec(j).cases) out.emplace_back(c.name, c.spec);
+  } else {
+    for (const auto& p : expand_sweep(j, "")) out.emplace_back(p.id, p.spec);
+  }
+  return out;
+}
 
 }  // namespace shaker::test

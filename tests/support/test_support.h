@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -33,5 +35,9 @@ nlohmann::json read_json(const std::filesystem::path& file);
 
 /// The repository's source directory (for experiments/*.json).
 std::filesystem::path source_dir();
+
+/// Every scene spec a file in experiments/ holds: the points of a run spec (sweeps expanded), or the
+/// cases of the stability spec (base + case overrides), each with a label for messages.
+std::vector<std::pair<std::string, nlohmann::json>> experiment_scene_specs(const std::filesystem::path& file);
 
 }  // namespace shaker::test

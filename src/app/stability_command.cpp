@@ -1,0 +1,181 @@
+#include "app/stability_command.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "app/backend_table.h"
+#include "app/cli.h"
+#include "report/markdown_tables.h"
+#include "report/stability_map.h"
+#include "app/stability_spec.h"
+#include "app/stability_verdict.h"
+#include "native_backend/native_backend.h"
+#include "report/atomic_write.h"
+#include "run/run.h"
+#include "scene/scene_json.h"
+#include "util/spec_error.h"
+
+namespace shaker {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// One run of a scene spec into dir; a SpecError (bad or refused scene) is a result, not an abort.
+CaseRun run_case_spec(const nlohmann::json& spec, bool allow_unstable, const fs::path& dir) {
+  CaseRun out;
+  try {
+    Scene s = parse_scene(spec);
+    s.allow_unstable = allow_unstable;
+    if (s.backend == "native") check_native_time_step(s);
+    RunOptions opt;
+    opt.quiet = true;
+    opt.out_dir = dir;
+    RunOutcome r = run_scene(s, find_backend(s.backend, "/backend"), opt);
+    out.exit_code = r.exit_code;
+    out.result = r.result;
+  } catch (const SpecError& e) {
+    out.refused = true;
+    out.exit_code = kExitBadInput;
+    out.error_path = e.path();
+    out.error_message = std::string(e.what()).substr(e.path().size() + 2);
+    write_file_atomic(dir / "refused.json", nlohmann::json{{"path", out.error_path}, {"message", out.error_message}}.dump(1));
+  }
+  return out;
+}
+
+bool has_verdict(const fs::path& file, const nlohmann::json& definition, nlohmann::json& record) {
+  if (!fs::exists(file)) return false;
+  try {
+    record = load_json_file(file.string());
+    return record.value("case", nlohmann::json()) == definition;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string clock(double s) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%d:%02d", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  return b;
+}
+
+}  // namespace
+
+int command_stability(const StabilityArgs& a) {
+  StabilitySpec spec = parse_stability_spec(load_json_file(a.spec));
+  std::vector<StabilityCase> cases;
+  if (a.only.empty()) {
+    cases = spec.cases;
+  } else {
+    std::set<std::string> want;
+    std::stringstream ss(a.only);
+    for (std::string n; std::getline(ss, n, ',');) want.insert(n);
+    for (const auto& c : spec.cases)
+      if (want.erase(c.name)) cases.push_back(c);
+    if (!want.empty()) throw SpecError("--only", "no case named \"" + *want.begin() + "\" in " + a.spec);
+  }
+  // Every case must at least parse (refusals by the time-step check are results, not input errors).
+  for (const auto& c : cases) {
+    try {
+      nlohmann::json probe = c.spec;
+      Scene s = parse_scene(probe);
+      (void)s;
+    } catch (const SpecError& e) {
+      throw SpecError("case " + c.name + " " + e.path(), std::string(e.what()).substr(e.path().size() + 2));
+    }
+  }
+  if (a.dry_run) {
+    for (const auto& c : cases)
+      std::cout << c.name << "\t" << c.backend << "\t" << c.axis << "\t" << c.value << (c.allow_unstable ? "\t(allow_unstable)" : "")
+                << (c.half_step ? "" : "\t(no half-step rerun)") << "\n";
+    std::cout << cases.size() << " case(s)\n";
+    return kExitOk;
+  }
+
+  const fs::path out = a.out;
+  fs::create_directories(out);
+  std::vector<nlohmann::json> records(cases.size());
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex print;
+  std::exception_ptr error;
+  const bool show = !a.quiet && isatty(STDERR_FILENO);
+  const auto t0 = std::chrono::steady_clock::now();
+  int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  jobs = std::min<int>(jobs, static_cast<int>(cases.size()));
+
+  auto worker = [&]() {
+    for (std::size_t i; (i = next++) < cases.size();) {
+      const StabilityCase& c = cases[i];
+      const fs::path dir = out / c.name;
+      const nlohmann::json def = c.to_json();
+      nlohmann::json record;
+      try {
+        if (!has_verdict(dir / "verdict.json", def, record)) {
+          const auto c0 = std::chrono::steady_clock::now();
+          fs::create_directories(dir);
+          CaseRun run = run_case_spec(c.spec, c.allow_unstable, dir / "run");
+          std::optional<CaseRun> half;
+          const bool ran = !run.refused && run.exit_code != 3;
+          if (c.half_step && ran && run.result.is_object())
+            half = run_case_spec(half_step_spec(c.spec, c.backend, run.result.value("dt_s", 0.0),
+                                                run.result.value("steps_per_cycle", 0L)),
+                                 c.allow_unstable, dir / "half_step");
+          StabilityVerdict v = classify_case(run, half);
+          if (!run.result.is_object()) run.result = nlohmann::json::object();
+          record = {{"case", def},
+                    {"verdict", v.to_json()},
+                    {"particles", run.result.value("particles", 0)},
+                    {"dt_s", run.result.value("dt_s", 0.0)},
+                    {"steps_per_cycle", run.result.value("steps_per_cycle", 0L)},
+                    {"wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count()}};
+          write_file_atomic(dir / "verdict.json", record.dump(1));
+        }
+        records[i] = record;
+        std::lock_guard<std::mutex> lock(print);
+        ++done;
+        if (show) {
+          double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          double eta = el / static_cast<double>(done) * static_cast<double>(cases.size() - done);
+          std::cerr << "[" << done << "/" << cases.size() << "] " << c.name << ": " << record["verdict"]["class"].get<std::string>()
+                    << "  (elapsed " << clock(el) << ", ETA " << clock(eta) << ")\n";
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(print);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+
+  nlohmann::json list = nlohmann::json::array();
+  for (auto& r : records) list.push_back(r);
+  nlohmann::json counts = report::stability_counts(list);
+  nlohmann::json doc = {{"description", spec.description}, {"spec", a.spec}, {"counts", counts}, {"cases", list},
+                        {"host", host_info()}, {"version", SHAKER_GIT_DESCRIBE}};
+  // Partial runs (--only) write their summary under another name, so that the full map is never
+  // overwritten by a subset.
+  const std::string stem = a.only.empty() ? "stability" : "stability_subset";
+  write_file_atomic(out / (stem + ".json"), doc.dump(1));
+  write_file_atomic(out / (stem + ".csv"), report::stability_csv(list));
+  write_file_atomic(out / (stem + ".md"), "# Stability map\n\n" + report::stability_counts_text(list) + ".\n\n" +
+                                              report::markdown_table(report::stability_table(list)));
+  write_file_atomic(out / (stem + "_map.svg"), report::stability_map_svg(list));
+  std::cout << "stability: " << report::stability_counts_text(list) << " -> " << (out / (stem + ".md")).string() << "\n";
+  return kExitOk;
+}
+
+}  // namespace shaker

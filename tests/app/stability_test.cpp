@@ -1,0 +1,126 @@
+// The stability study: spec parsing, classification by the oracles, and a two-case end-to-end run
+// whose classes are known in advance (one time step refused by the check, one stable bed).
+
+#include <gtest/gtest.h>
+
+#include "app/stability_command.h"
+#include "report/stability_map.h"
+#include "app/stability_spec.h"
+#include "app/stability_verdict.h"
+#include "support/test_support.h"
+#include "util/spec_error.h"
+
+namespace shaker {
+namespace {
+
+nlohmann::json audit_block(double overlap, double com, double com_se, double ke, double ke_se) {
+  return {{"frames", 10}, {"non_finite_frames", 0}, {"escapes", 0}, {"max_overlap_fraction", overlap},
+          {"overlap_limit", 0.1}, {"max_energy_ratio", 1.0}, {"energy_limit", 20.0},
+          {"com_over_d", {{"mean", com}, {"se", com_se}}}, {"ke_rel_J", {{"mean", ke}, {"se", ke_se}}}};
+}
+
+CaseRun ran(const nlohmann::json& audit) {
+  CaseRun r;
+  r.result = {{"status", "ok"},
+              {"observables",
+               {{"stability_audit", audit}, {"momentum_closure", {{"applicable", true}, {"status", "ok"}, {"ratio", 1.0}}}}}};
+  return r;
+}
+
+TEST(StabilityVerdict, ARefusedSceneIsRefusedWithItsField) {
+  CaseRun r;
+  r.refused = true, r.error_path = "/time_step/dt", r.error_message = "dt exceeds the stable bound";
+  auto v = classify_case(r, std::nullopt);
+  EXPECT_EQ(v.cls, "refused");
+  EXPECT_NE(v.summary.find("/time_step/dt"), std::string::npos);
+}
+
+TEST(StabilityVerdict, AGuardStopIsStoppedWithTheGuardKind) {
+  CaseRun r;
+  r.exit_code = 3;
+  r.result = {{"status", "unstable"}, {"failure", {{"kind", "speed"}, {"step", 512}, {"message", "m"}}}};
+  auto v = classify_case(r, std::nullopt);
+  EXPECT_EQ(v.cls, "stopped");
+  EXPECT_NE(v.summary.find("speed"), std::string::npos);
+}
+
+TEST(StabilityVerdict, AgreeingHalfStepAndCleanAuditIsStable) {
+  auto v = classify_case(ran(audit_block(0.01, 5.0, 0.05, 1e-6, 1e-8)), ran(audit_block(0.01, 5.1, 0.05, 1.02e-6, 1e-8)));
+  EXPECT_EQ(v.cls, "stable") << v.summary;
+}
+
+TEST(StabilityVerdict, AnOverlapBeyondTheLimitIsSilentlyWrong) {
+  auto v = classify_case(ran(audit_block(0.15, 5.0, 0.05, 1e-6, 1e-8)), std::nullopt);
+  EXPECT_EQ(v.cls, "silently_wrong");
+  EXPECT_NE(v.summary.find("overlap"), std::string::npos);
+}
+
+TEST(StabilityVerdict, AHalfStepDisagreementBeyondThreeSigmaIsSilentlyWrong) {
+  // |5.0 - 6.0| = 1.0 > 3 sqrt(2) 0.05 + 0.1 = 0.31
+  auto v = classify_case(ran(audit_block(0.01, 5.0, 0.05, 1e-6, 1e-8)), ran(audit_block(0.01, 6.0, 0.05, 1e-6, 1e-8)));
+  EXPECT_EQ(v.cls, "silently_wrong");
+  EXPECT_NE(v.summary.find("half_step"), std::string::npos);
+}
+
+TEST(StabilityVerdict, AFailedClosureIsSilentlyWrong) {
+  CaseRun r = ran(audit_block(0.01, 5.0, 0.05, 1e-6, 1e-8));
+  r.result["observables"]["momentum_closure"]["status"] = "suspect";
+  EXPECT_EQ(classify_case(r, std::nullopt).cls, "silently_wrong");
+}
+
+TEST(StabilitySpec, RejectsUnknownKeysAndDuplicateNamesNamingThePath) {
+  nlohmann::json base = {{"particles", {{"count", 4}}}};
+  nlohmann::json bad = {{"base", base}, {"cases", {{{"name", "a"}, {"axis", "x"}, {"value", "1"}, {"backend", "native"}, {"colour", 1}}}}};
+  try {
+    parse_stability_spec(bad);
+    FAIL();
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.path(), "/cases/0/colour");
+  }
+  nlohmann::json c = {{"name", "a"}, {"axis", "x"}, {"value", "1"}, {"backend", "native"}};
+  nlohmann::json dup = {{"base", base}, {"cases", {c, c}}};
+  EXPECT_THROW(parse_stability_spec(dup), SpecError);
+}
+
+TEST(StabilitySpec, ANullOverrideRemovesTheFieldAndOthersAreSet) {
+  nlohmann::json spec = {{"time_step", {{"dt", 1e-6}}}};
+  apply_field(spec, "time_step.dt", nullptr);
+  apply_field(spec, "time_step.fraction_of_contact_time", 0.1);
+  EXPECT_FALSE(spec["time_step"].contains("dt"));
+  EXPECT_DOUBLE_EQ(spec["time_step"]["fraction_of_contact_time"].get<double>(), 0.1);
+}
+
+TEST(StabilitySpec, HalfStepHalvesNativeDtAndDoublesBox2DSteps) {
+  nlohmann::json s = {{"time_step", {{"fraction_of_contact_time", 0.1}}}};
+  EXPECT_DOUBLE_EQ(half_step_spec(s, "native", 4e-6, 100)["time_step"]["dt"].get<double>(), 2e-6);
+  EXPECT_EQ(half_step_spec(s, "box2d", 4e-6, 100)["box2d"]["steps_per_cycle"].get<long>(), 200);
+}
+
+TEST(StabilityCommand, ClassifiesARefusedStepAndAStableBedAndWritesTheMap) {
+  test::TempDir dir;
+  nlohmann::json base = test::read_json(test::source_dir() / "experiments" / "stability.json")["base"];
+  base["container"] = {{"width_over_d", 8}, {"wall_height_over_d", 40}};
+  base["particles"]["bed_depth_over_d"] = 3;
+  base["run"] = {{"settle", {{"min_time", 0.02}, {"max_time", 0.05}}}, {"warmup_cycles", 0}, {"measure_cycles", 2}};
+  nlohmann::json spec = {{"base", base},
+                         {"cases",
+                          {{{"name", "ok"}, {"axis", "a"}, {"value", "1"}, {"backend", "native"}},
+                           {{"name", "too_coarse"}, {"axis", "a"}, {"value", "2"}, {"backend", "native"},
+                            {"set", {{"time_step.dt", nullptr}, {"time_step.fraction_of_contact_time", 0.6}}}}}}};
+  test::write_json(dir / "s.json", spec);
+  StabilityArgs a;
+  a.spec = (dir / "s.json").string();
+  a.out = (dir / "out").string();
+  a.quiet = true;
+  a.jobs = 1;
+  ASSERT_EQ(command_stability(a), 0);
+  auto doc = test::read_json(dir / "out" / "stability.json");
+  ASSERT_EQ(doc["cases"].size(), 2u);
+  EXPECT_EQ(doc["cases"][0]["verdict"]["class"], "stable") << doc["cases"][0]["verdict"]["summary"];
+  EXPECT_EQ(doc["cases"][1]["verdict"]["class"], "refused");
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "stability_map.svg"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "ok" / "half_step" / "result.json"));
+}
+
+}  // namespace
+}  // namespace shaker

@@ -1,0 +1,55 @@
+// A state that blows up between two guard checks must end the run as a numerical failure, never as
+// a crash or an allocation of a grid sized from infinities (found by the stability map: stiffness
+// x1000 at the Table 1 step, run past the time-step check).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "app/backend_table.h"
+#include "native_backend/neighbour_list.h"
+#include "scene/scene_json.h"
+#include "support/test_support.h"
+
+namespace shaker {
+namespace {
+
+TEST(NeighbourListGuard, RefusesNonFinitePositionsAndKeepsTheOldList) {
+  native::NeighbourList nl(2e-4, false);
+  std::vector<double> x = {0.001, 0.002}, y = {0.001, 0.001}, r = {5e-4, 5e-4};
+  ASSERT_TRUE(nl.build(x, y, r));
+  const long builds = nl.rebuilds();
+  x[1] = NAN;
+  EXPECT_FALSE(nl.build(x, y, r));
+  x[1] = INFINITY;
+  EXPECT_FALSE(nl.build(x, y, r));
+  EXPECT_EQ(nl.rebuilds(), builds);
+  EXPECT_EQ(nl.partner().size(), 1u);
+}
+
+TEST(NeighbourListGuard, AHugeButFiniteSpanBuildsABoundedGrid) {
+  native::NeighbourList nl(2e-4, false);
+  std::vector<double> x = {0.001, 0.002, 1e250}, y = {0.001, 0.001, -1e250}, r = {5e-4, 5e-4, 5e-4};
+  ASSERT_TRUE(nl.build(x, y, r));
+  EXPECT_EQ(nl.partner().size(), 1u);
+  EXPECT_LT(nl.bytes(), 1u << 20);
+}
+
+TEST(NativeBlowUp, StiffnessTimesAThousandPastTheCheckStopsWithAGuard) {
+  nlohmann::json spec = test::read_json(test::source_dir() / "experiments" / "stability.json")["base"];
+  for (const char* pair : {"particle_particle", "particle_wall"}) {
+    auto& m = spec["materials"][pair];
+    m["k_n"] = m["k_n"].get<double>() * 1000, m["k_t"] = m["k_t"].get<double>() * 1000;
+  }
+  Scene s = parse_scene(spec);
+  s.allow_unstable = true;
+  auto b = find_backend("native", "backend").create(s, 1);
+  long k = 0;
+  for (; k < 20000 && !b->failure(); ++k) b->step();
+  ASSERT_NE(b->failure(), nullptr) << "ran " << k << " steps";
+  EXPECT_FALSE(b->failure()->kind.empty());
+}
+
+}  // namespace
+}  // namespace shaker
