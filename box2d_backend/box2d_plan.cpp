@@ -34,12 +34,12 @@ void check_box2d_time_step(const Scene& s, double dt) {
   if (s.vibration.active()) {
     const long min_spc = static_cast<long>(std::ceil(1.0 / s.vibration.frequency / kMaxBox2DDt - 1e-9));
     m << "dt = " << dt << " s (" << s.box2d.steps_per_cycle << " steps per cycle at " << s.vibration.frequency
-      << " Hz) exceeds " << kMaxBox2DDt << " s, beyond which the stability map found Box2D silently wrong "
+      << " Hz) exceeds " << kMaxBox2DDt << " s, beyond which the stability map found Box2D wrong "
       << "(docs/stability.md); allowed: steps_per_cycle >= " << min_spc << ", or pass --allow-unstable";
     throw SpecError("/box2d/steps_per_cycle", m.str());
   }
   m << "static_dt = " << dt << " s exceeds " << kMaxBox2DDt << " s, beyond which the stability map found Box2D "
-    << "silently wrong (docs/stability.md); allowed: static_dt <= " << kMaxBox2DDt << ", or pass --allow-unstable";
+    << "wrong (docs/stability.md); allowed: static_dt <= " << kMaxBox2DDt << ", or pass --allow-unstable";
   throw SpecError("/box2d/static_dt", m.str());
 }
 

@@ -64,8 +64,8 @@ inline constexpr double kThresholdOverBound = 1.5;
 inline constexpr double kThresholdOverGhForElastic = 2.0;
 
 /// The largest Box2D step the stability map (docs/stability.md) found correct on the Table 1 bed:
-/// 1000 steps per cycle at 20 Hz broke the Coulomb bound of the wall loads, 500 changed the bed's
-/// kinetic energy at half the step, 200 overlapped by 15 % of a diameter, all exiting 0.
+/// 1000 steps per cycle at 20 Hz broke the Coulomb bound of the wall loads (flagged by the run), 500
+/// changed the bed's kinetic energy at half the step, 200 overlapped by 15 % of a diameter, all exiting 0.
 inline constexpr double kMaxBox2DDt = 25e-6;  // s
 
 /// Refuses (SpecError naming the field) a step above kMaxBox2DDt unless the scene allows unstable steps.

@@ -26,6 +26,21 @@ std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const Neig
         !std::isfinite(p.w[i]))
       return fail("nan", static_cast<int>(i), NAN, "non-finite position or velocity");
   }
+  // A particle outside the container (over a wall's top, or through a face) meets the walls' half-
+  // plane contacts from behind, and they would fling it with an overlap of many diameters: stop the
+  // run with the reason instead (found in fig3_amplitude at f = 5 Hz, Gamma = 2, walls 100 d).
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.r[i];
+    const bool out_left = g.left && p.x[i] < -r, out_right = g.right && p.x[i] > g.width + r;
+    const bool below = g.floor && p.y[i] < g.y_floor - r;
+    if (out_left || out_right || below) {
+      std::ostringstream m;
+      m << "particle " << i << " left the container (x = " << p.x[i] << " m, height above the floor " << p.y[i] - g.y_floor
+        << " m, walls " << g.top - g.y_floor << " m tall)"
+        << (below ? ": through the floor (time step too large?)" : ": over a side wall; raise container.wall_height");
+      return fail("escape", static_cast<int>(i), out_left ? p.x[i] : out_right ? p.x[i] - g.width : p.y[i] - g.y_floor, m.str());
+    }
+  }
   // A particle that moves a large part of its diameter per step can pass through a partner or a
   // wall between two force evaluations (silently wrong, not unstable-looking): stop it.
   for (std::size_t i = 0; i < p.size(); ++i) {

@@ -75,5 +75,6 @@ done
 if [[ $report == 1 ]]; then
   inputs=("$out")
   [[ $tier == full ]] && inputs+=(results/baseline)
+  [[ $tier == full && -f results/stability/stability.json ]] && inputs+=(results/stability)
   "$bin" report "${inputs[@]}" --out "$report_out"
 fi

@@ -15,6 +15,7 @@
 #include "run/run.h"
 #include "run/sweep.h"
 #include "scene/scene_json.h"
+#include "util/run_jobs.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -82,53 +83,39 @@ int command_run(const RunArgs& a) {
   }
 
   const std::filesystem::path out = a.out;
-  std::atomic<std::size_t> next{0};
   std::atomic<int> worst{kExitOk};
   std::mutex print;
   int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   if (!sweep) jobs = 1;
   jobs = std::min<int>(jobs, static_cast<int>(points.size()));
-  std::exception_ptr error;
-  auto worker = [&]() {
-    for (std::size_t i; (i = next++) < points.size();) {
-      const SweepPoint& p = points[i];
-      RunOptions opt;
-      opt.threads = a.threads;
-      opt.quiet = a.quiet || jobs > 1;
-      opt.out_dir = sweep ? out / p.id : out;
-      opt.label = p.id;
-      if (sweep && finished(opt.out_dir, p.spec)) {
+  run_jobs(points.size(), jobs, [&](std::size_t i) {
+    const SweepPoint& p = points[i];
+    RunOptions opt;
+    opt.threads = a.threads;
+    opt.quiet = a.quiet || jobs > 1;
+    opt.out_dir = sweep ? out / p.id : out;
+    opt.label = p.id;
+    if (sweep && finished(opt.out_dir, p.spec)) {
+      std::lock_guard<std::mutex> lock(print);
+      if (!a.quiet) std::cerr << "skip " << p.id << " (finished)\n";
+      return;
+    }
+    const BackendEntry& entry = find_backend(scenes[i].backend, "/backend");
+    if (!a.quiet) {
+      auto ignored = entry.ignored_fields(scenes[i]);
+      if (!ignored.empty()) {
         std::lock_guard<std::mutex> lock(print);
-        if (!a.quiet) std::cerr << "skip " << p.id << " (finished)\n";
-        continue;
-      }
-      try {
-        const BackendEntry& entry = find_backend(scenes[i].backend, "/backend");
-        if (!a.quiet) {
-          auto ignored = entry.ignored_fields(scenes[i]);
-          if (!ignored.empty()) {
-            std::lock_guard<std::mutex> lock(print);
-            std::cerr << "warning: " << (sweep ? p.id : a.spec) << ": the " << entry.name << " backend ignores " << ignored.size()
-                      << " field(s) of the spec:";
-            for (const auto& f : ignored) std::cerr << " " << f;
-            std::cerr << " (listed in result.json ignored_fields)\n";
-          }
-        }
-        RunOutcome r = run_scene(scenes[i], entry, opt);
-        std::lock_guard<std::mutex> lock(print);
-        std::cout << summarize_result(sweep ? p.id : opt.out_dir.string(), r.result) << std::flush;
-        if (r.exit_code > worst) worst = r.exit_code;
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(print);
-        if (!error) error = std::current_exception();
+        std::cerr << "warning: " << (sweep ? p.id : a.spec) << ": the " << entry.name << " backend ignores " << ignored.size()
+                  << " field(s) of the spec:";
+        for (const auto& f : ignored) std::cerr << " " << f;
+        std::cerr << " (listed in result.json ignored_fields)\n";
       }
     }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+    RunOutcome r = run_scene(scenes[i], entry, opt);
+    std::lock_guard<std::mutex> lock(print);
+    std::cout << summarize_result(sweep ? p.id : opt.out_dir.string(), r.result) << std::flush;
+    if (r.exit_code > worst) worst = r.exit_code;
+  });
   return worst;
 }
 

@@ -16,7 +16,10 @@ int command_report(const ReportArgs& a) {
     });
   };
   std::cout << "report: " << s.runs << " run(s) in " << s.configurations << " configuration(s) at " << s.points
-            << " scene point(s), " << s.skipped << " skipped" << (s.plots ? "" : "; plots skipped (no gnuplot)") << "\n"
+            << " scene point(s), " << s.skipped << " skipped"
+            << (s.work_precision_runs ? "; " + std::to_string(s.work_precision_runs) + " work-precision run(s)" : std::string())
+            << (s.stability_maps ? "; " + std::to_string(s.stability_maps) + " stability map(s)" : std::string())
+            << (s.plots ? "" : "; plots skipped (no gnuplot)") << "\n"
             << "wrote " << (std::filesystem::path(a.out) / "report.html").string() << ", report.md and "
             << count(".csv") << " CSV and " << count(".svg") << " SVG file(s)\n";
   return kExitOk;

@@ -22,6 +22,7 @@
 #include "report/atomic_write.h"
 #include "run/run.h"
 #include "scene/scene_json.h"
+#include "util/run_jobs.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -53,6 +54,21 @@ CaseRun run_case_spec(const nlohmann::json& spec, bool allow_unstable, const fs:
   return out;
 }
 
+/// A run of a case as stored by run_case_spec (refused.json, or result.json), for reclassifying.
+std::optional<CaseRun> load_case_run(const fs::path& dir) {
+  CaseRun r;
+  if (fs::exists(dir / "refused.json")) {
+    nlohmann::json j = load_json_file((dir / "refused.json").string());
+    r.refused = true, r.exit_code = kExitBadInput;
+    r.error_path = j.value("path", ""), r.error_message = j.value("message", "");
+    return r;
+  }
+  if (!fs::exists(dir / "result.json")) return std::nullopt;
+  r.result = load_json_file((dir / "result.json").string());
+  r.exit_code = r.result.value("status", "") == "unstable" ? kExitNumerical : kExitOk;
+  return r;
+}
+
 bool has_verdict(const fs::path& file, const nlohmann::json& definition, nlohmann::json& record) {
   if (!fs::exists(file)) return false;
   try {
@@ -61,6 +77,41 @@ bool has_verdict(const fs::path& file, const nlohmann::json& definition, nlohman
   } catch (const std::exception&) {
     return false;
   }
+}
+
+/// The case's verdict record: the stored one (reclassified from the stored runs if the classifier
+/// changed), or a fresh run of the case and its half-step rerun.
+nlohmann::json case_record(const StabilityCase& c, const fs::path& dir) {
+  const nlohmann::json def = c.to_json();
+  nlohmann::json record;
+  if (has_verdict(dir / "verdict.json", def, record)) {
+    if (record.value("classifier", 0) != kClassifierVersion)
+      if (auto run = load_case_run(dir / "run")) {
+        record["verdict"] = classify_case(*run, load_case_run(dir / "half_step")).to_json();
+        record["classifier"] = kClassifierVersion;
+        write_file_atomic(dir / "verdict.json", record.dump(1));
+      }
+    return record;
+  }
+  const auto c0 = std::chrono::steady_clock::now();
+  fs::create_directories(dir);
+  CaseRun run = run_case_spec(c.spec, c.allow_unstable, dir / "run");
+  std::optional<CaseRun> half;
+  const bool ran = !run.refused && run.exit_code != kExitNumerical && run.result.is_object();
+  if (c.half_step && ran)
+    half = run_case_spec(half_step_spec(c.spec, c.backend, run.result.value("dt_s", 0.0), run.result.value("steps_per_cycle", 0L)),
+                         c.allow_unstable, dir / "half_step");
+  StabilityVerdict v = classify_case(run, half);
+  if (!run.result.is_object()) run.result = nlohmann::json::object();
+  record = {{"case", def},
+            {"verdict", v.to_json()},
+            {"particles", run.result.value("particles", 0)},
+            {"dt_s", run.result.value("dt_s", 0.0)},
+            {"steps_per_cycle", run.result.value("steps_per_cycle", 0L)},
+            {"wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count()},
+            {"classifier", kClassifierVersion}};
+  write_file_atomic(dir / "verdict.json", record.dump(1));
+  return record;
 }
 
 std::string clock(double s) {
@@ -105,61 +156,25 @@ int command_stability(const StabilityArgs& a) {
   const fs::path out = a.out;
   fs::create_directories(out);
   std::vector<nlohmann::json> records(cases.size());
-  std::atomic<std::size_t> next{0}, done{0};
+  std::size_t done = 0;
   std::mutex print;
-  std::exception_ptr error;
   const bool show = !a.quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
   int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   jobs = std::min<int>(jobs, static_cast<int>(cases.size()));
 
-  auto worker = [&]() {
-    for (std::size_t i; (i = next++) < cases.size();) {
-      const StabilityCase& c = cases[i];
-      const fs::path dir = out / c.name;
-      const nlohmann::json def = c.to_json();
-      nlohmann::json record;
-      try {
-        if (!has_verdict(dir / "verdict.json", def, record)) {
-          const auto c0 = std::chrono::steady_clock::now();
-          fs::create_directories(dir);
-          CaseRun run = run_case_spec(c.spec, c.allow_unstable, dir / "run");
-          std::optional<CaseRun> half;
-          const bool ran = !run.refused && run.exit_code != 3;
-          if (c.half_step && ran && run.result.is_object())
-            half = run_case_spec(half_step_spec(c.spec, c.backend, run.result.value("dt_s", 0.0),
-                                                run.result.value("steps_per_cycle", 0L)),
-                                 c.allow_unstable, dir / "half_step");
-          StabilityVerdict v = classify_case(run, half);
-          if (!run.result.is_object()) run.result = nlohmann::json::object();
-          record = {{"case", def},
-                    {"verdict", v.to_json()},
-                    {"particles", run.result.value("particles", 0)},
-                    {"dt_s", run.result.value("dt_s", 0.0)},
-                    {"steps_per_cycle", run.result.value("steps_per_cycle", 0L)},
-                    {"wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count()}};
-          write_file_atomic(dir / "verdict.json", record.dump(1));
-        }
-        records[i] = record;
-        std::lock_guard<std::mutex> lock(print);
-        ++done;
-        if (show) {
-          double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          double eta = el / static_cast<double>(done) * static_cast<double>(cases.size() - done);
-          std::cerr << "[" << done << "/" << cases.size() << "] " << c.name << ": " << record["verdict"]["class"].get<std::string>()
-                    << "  (elapsed " << clock(el) << ", ETA " << clock(eta) << ")\n";
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(print);
-        if (!error) error = std::current_exception();
-      }
+  run_jobs(cases.size(), jobs, [&](std::size_t i) {
+    records[i] = case_record(cases[i], out / cases[i].name);
+    std::lock_guard<std::mutex> lock(print);
+    ++done;
+    if (show) {
+      double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      double eta = el / static_cast<double>(done) * static_cast<double>(cases.size() - done);
+      std::cerr << "[" << done << "/" << cases.size() << "] " << cases[i].name << ": "
+                << records[i]["verdict"]["class"].get<std::string>() << "  (elapsed " << clock(el) << ", ETA " << clock(eta)
+                << ")\n";
     }
-  };
-  std::vector<std::thread> pool;
-  for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  });
 
   nlohmann::json list = nlohmann::json::array();
   for (auto& r : records) list.push_back(r);

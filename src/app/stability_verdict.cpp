@@ -101,9 +101,13 @@ StabilityVerdict classify_case(const CaseRun& run, const std::optional<CaseRun>&
   }
 
   std::string failed;
+  bool closure_flagged = false;
   for (const auto& c : v.checks)
-    if (!c.passed) failed += (failed.empty() ? "" : "; ") + c.oracle + ": " + c.detail;
-  v.cls = failed.empty() ? "stable" : "silently_wrong";
+    if (!c.passed) {
+      failed += (failed.empty() ? "" : "; ") + c.oracle + ": " + c.detail;
+      closure_flagged = closure_flagged || c.oracle == "closure";
+    }
+  v.cls = failed.empty() ? "stable" : closure_flagged ? "flagged" : "silently_wrong";
   v.summary = failed.empty() ? "every oracle passed" : failed;
   if (run.result.value("status", "") == "unsettled") v.summary += " (settling criterion not reached: unsettled)";
   return v;

@@ -4,7 +4,10 @@
 //   refused        - the scene was rejected before running with a clear error (exit 2);
 //   stopped        - a runtime guard stopped the run with a clear error (exit 3);
 //   stable         - it ran, and every oracle passed;
-//   silently wrong - it ran to the end reporting success, and an oracle failed.
+//   flagged        - it ran to the end (exit 0), and the run's own momentum_closure check, which a
+//                    user's run of the paper's observables carries, marked it "suspect" with its
+//                    reasons: wrong, but not silently;
+//   silently wrong - it ran to the end, its own checks passed, and an oracle failed.
 // The oracles: momentum closure, the stability_audit scan (finite, overlap, escape, energy), and
 // agreement with a rerun at half the step.
 
@@ -31,7 +34,7 @@ struct OracleCheck {
 };
 
 struct StabilityVerdict {
-  std::string cls;      ///< refused, stopped, stable, silently_wrong
+  std::string cls;      ///< refused, stopped, stable, flagged, silently_wrong
   std::string summary;  ///< one line: the error, the guard, or the failed oracles
   std::vector<OracleCheck> checks;
   nlohmann::json to_json() const;
@@ -43,5 +46,9 @@ inline constexpr double kHalfStepComFloorD = 0.1;      ///< centre-of-mass heigh
 inline constexpr double kHalfStepKeFloorFraction = 0.05;  ///< kinetic energy, of the larger mean
 
 StabilityVerdict classify_case(const CaseRun& run, const std::optional<CaseRun>& half_step);
+
+/// Bumped whenever classify_case changes: stored verdicts of another version are reclassified from
+/// the stored runs (no rerun).
+inline constexpr int kClassifierVersion = 2;
 
 }  // namespace shaker

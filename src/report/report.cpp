@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 ReportSummary write_report(const std::vector<fs::path>& dirs, const fs::path& out) {
   ResultSet rs = load_result_set(dirs, out);
-  if (rs.files_found == 0) throw SpecError("dirs", "no result.json found under the given directories");
+  if (rs.files_found == 0 && rs.stability_maps.empty())
+    throw SpecError("dirs", "no result.json or stability map found under the given directories");
   ClaimVerdicts claims = evaluate_claims(rs, read_claims(locate_claims(dirs)));
   const Gnuplot gp = Gnuplot::detect();
   std::vector<OutputFile> files;
@@ -40,6 +41,8 @@ ReportSummary write_report(const std::vector<fs::path>& dirs, const fs::path& ou
   s.skipped = rs.skipped.size();
   s.configurations = rs.configs.size();
   s.points = rs.points.size();
+  s.work_precision_runs = rs.work_precision.size();
+  s.stability_maps = rs.stability_maps.size();
   s.plots = gp.available();
   return s;
 }

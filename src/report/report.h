@@ -10,6 +10,7 @@ namespace shaker::report {
 
 struct ReportSummary {
   std::size_t runs = 0, skipped = 0, configurations = 0, points = 0;
+  std::size_t work_precision_runs = 0, stability_maps = 0;
   bool plots = false;
   std::vector<std::string> files;
 };

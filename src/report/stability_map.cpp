@@ -13,6 +13,7 @@ const char* colour(const std::string& cls) {
   if (cls == "stable") return "#4caf50";
   if (cls == "refused") return "#64b5f6";
   if (cls == "stopped") return "#ffb74d";
+  if (cls == "flagged") return "#ba68c8";
   return "#e53935";  // silently wrong
 }
 
@@ -33,7 +34,7 @@ std::string escape_xml(const std::string& s) {
 }  // namespace
 
 nlohmann::json stability_counts(const nlohmann::json& records) {
-  nlohmann::json c = {{"stable", 0}, {"refused", 0}, {"stopped", 0}, {"silently_wrong", 0}};
+  nlohmann::json c = {{"stable", 0}, {"refused", 0}, {"stopped", 0}, {"flagged", 0}, {"silently_wrong", 0}};
   for (const auto& r : records) c[r["verdict"]["class"].get<std::string>()] = c.value(r["verdict"]["class"].get<std::string>(), 0) + 1;
   return c;
 }
@@ -66,7 +67,7 @@ std::string stability_csv(const nlohmann::json& records) {
 std::string stability_counts_text(const nlohmann::json& records) {
   const nlohmann::json c = stability_counts(records);
   return std::to_string(records.size()) + " case(s): " + std::to_string(c["stable"].get<int>()) + " stable, " +
-         std::to_string(c["refused"].get<int>()) + " refused, " + std::to_string(c["stopped"].get<int>()) + " stopped, " +
+         std::to_string(c["refused"].get<int>()) + " refused, " + std::to_string(c["stopped"].get<int>()) + " stopped, " + std::to_string(c["flagged"].get<int>()) + " flagged, " +
          std::to_string(c["silently_wrong"].get<int>()) + " silently wrong";
 }
 
@@ -106,7 +107,7 @@ std::string stability_map_svg(const nlohmann::json& records) {
   }
   const int ly = top + static_cast<int>(rows.size()) * ch + 12;
   int lx = 4;
-  for (const char* cls : {"stable", "refused", "stopped", "silently_wrong"}) {
+  for (const char* cls : {"stable", "refused", "stopped", "flagged", "silently_wrong"}) {
     o << "<rect x=\"" << lx << "\" y=\"" << ly << "\" width=\"14\" height=\"14\" fill=\"" << colour(cls) << "\"/>";
     o << "<text x=\"" << lx + 18 << "\" y=\"" << ly + 12 << "\">" << label(cls) << "</text>\n";
     lx += 130;

@@ -62,10 +62,13 @@ TEST(StabilityVerdict, AHalfStepDisagreementBeyondThreeSigmaIsSilentlyWrong) {
   EXPECT_NE(v.summary.find("half_step"), std::string::npos);
 }
 
-TEST(StabilityVerdict, AFailedClosureIsSilentlyWrong) {
-  CaseRun r = ran(audit_block(0.01, 5.0, 0.05, 1e-6, 1e-8));
+TEST(StabilityVerdict, AFailedClosureIsFlaggedNotSilent) {
+  // The run's own momentum_closure check marked it suspect: wrong, but the user was told.
+  CaseRun r = ran(audit_block(0.15, 5.0, 0.05, 1e-6, 1e-8));
   r.result["observables"]["momentum_closure"]["status"] = "suspect";
-  EXPECT_EQ(classify_case(r, std::nullopt).cls, "silently_wrong");
+  auto v = classify_case(r, std::nullopt);
+  EXPECT_EQ(v.cls, "flagged");
+  EXPECT_NE(v.summary.find("overlap"), std::string::npos);  // every failed oracle is still listed
 }
 
 TEST(StabilitySpec, RejectsUnknownKeysAndDuplicateNamesNamingThePath) {

@@ -53,3 +53,38 @@ TEST(NativeBlowUp, StiffnessTimesAThousandPastTheCheckStopsWithAGuard) {
 
 }  // namespace
 }  // namespace shaker
+
+namespace shaker {
+namespace {
+
+TEST(NativeEscapeGuard, AParticleOutsideTheWallsStopsTheRunNamingTheWallHeight) {
+  // One particle above the 5 mm walls moving out over the left one: once beside the container it
+  // must not meet the left wall's half-plane from behind.
+  nlohmann::json spec = {
+      {"particles", {{"list", {{{"x", 0.0006}, {"y", 0.0052}, {"d", 0.001}, {"vx", -1.0}}}}, {"density", 2500}}},
+      {"container", {{"width", 0.01}, {"wall_height", 0.005}}},
+      {"materials", test::read_json(test::source_dir() / "experiments" / "baseline.json")["materials"]},
+      {"time_step", {{"dt", 3.5e-6}}},
+      {"backend", "native"}};
+  Scene s = parse_scene(spec);
+  auto b = find_backend("native", "backend").create(s, 1);
+  for (long k = 0; k < 1000 && !b->failure(); ++k) b->step();
+  ASSERT_NE(b->failure(), nullptr);
+  EXPECT_EQ(b->failure()->kind, "escape");
+  EXPECT_NE(b->failure()->message.find("container.wall_height"), std::string::npos) << b->failure()->message;
+}
+
+TEST(NativeEscapeGuard, AParticleInsideTheContainerRunsOn) {
+  nlohmann::json spec = {
+      {"particles", {{"list", {{{"x", 0.005}, {"y", 0.002}, {"d", 0.001}}}}, {"density", 2500}}},
+      {"container", {{"width", 0.01}, {"wall_height", 0.005}}},
+      {"materials", test::read_json(test::source_dir() / "experiments" / "baseline.json")["materials"]},
+      {"time_step", {{"dt", 3.5e-6}}},
+      {"backend", "native"}};
+  auto b = find_backend("native", "backend").create(parse_scene(spec), 1);
+  for (long k = 0; k < 1000 && !b->failure(); ++k) b->step();
+  EXPECT_EQ(b->failure(), nullptr);
+}
+
+}  // namespace
+}  // namespace shaker
