@@ -219,8 +219,8 @@ class Box2DBackend final : public Backend {
   long steps_ = 0;
   int threads_requested_ = 1;
   json ignored_;
-  double max_overlap_ = 0.1;
-  long overlap_interval_ = 4;
+  double max_overlap_;       // box2d.max_overlap_fraction
+  long overlap_interval_;    // box2d.overlap_check_interval
 };
 
 }  // namespace

@@ -15,7 +15,6 @@
 #include "run/measure_loop.h"
 #include "run/run.h"
 #include "scene/scene_json.h"
-#include "native_backend/native_backend.h"
 #include "util/numerical_error.h"
 #include "util/spec_error.h"
 
@@ -35,8 +34,7 @@ int command_bench(const BenchArgs& a) {
   nlohmann::json spec = load_json_file(file);
   for (const auto& s : a.sets) apply_override(spec, s);
   Scene scene = parse_scene(spec);
-  scene.allow_unstable = a.allow_unstable;
-  if (a.backend == "native") check_native_time_step(scene);
+  scene.allow_unstable = a.allow_unstable;  // creating the backend runs its time-step check
   if (!scene.vibration.active()) throw SpecError("/vibration", "bench needs a vibrated scene (whole cycles are timed)");
   const BackendEntry& entry = find_backend(a.backend, "--backend");
   auto backend = entry.create(scene, a.threads);

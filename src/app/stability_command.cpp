@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -10,7 +9,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>
+#include <thread>  // hardware_concurrency
 
 #include "app/backend_table.h"
 #include "app/cli.h"
@@ -18,7 +17,6 @@
 #include "report/stability_map.h"
 #include "app/stability_spec.h"
 #include "app/stability_verdict.h"
-#include "native_backend/native_backend.h"
 #include "report/atomic_write.h"
 #include "run/run.h"
 #include "scene/scene_json.h"
@@ -36,17 +34,13 @@ CaseRun run_case_spec(const nlohmann::json& spec, bool allow_unstable, const fs:
   CaseRun out;
   try {
     Scene s = parse_scene(spec);
-    s.allow_unstable = allow_unstable;
-    if (s.backend == "native") check_native_time_step(s);
+    s.allow_unstable = allow_unstable;  // creating the backend runs its time-step check
     RunOptions opt;
     opt.quiet = true;
     opt.out_dir = dir;
-    RunOutcome r = run_scene(s, find_backend(s.backend, "/backend"), opt);
-    out.exit_code = r.exit_code;
-    out.result = r.result;
+    out.result = run_scene(s, find_backend(s.backend, "/backend"), opt).result;
   } catch (const SpecError& e) {
     out.refused = true;
-    out.exit_code = kExitBadInput;
     out.error_path = e.path();
     out.error_message = std::string(e.what()).substr(e.path().size() + 2);
     write_file_atomic(dir / "refused.json", nlohmann::json{{"path", out.error_path}, {"message", out.error_message}}.dump(1));
@@ -59,13 +53,12 @@ std::optional<CaseRun> load_case_run(const fs::path& dir) {
   CaseRun r;
   if (fs::exists(dir / "refused.json")) {
     nlohmann::json j = load_json_file((dir / "refused.json").string());
-    r.refused = true, r.exit_code = kExitBadInput;
+    r.refused = true;
     r.error_path = j.value("path", ""), r.error_message = j.value("message", "");
     return r;
   }
   if (!fs::exists(dir / "result.json")) return std::nullopt;
   r.result = load_json_file((dir / "result.json").string());
-  r.exit_code = r.result.value("status", "") == "unstable" ? kExitNumerical : kExitOk;
   return r;
 }
 
@@ -97,7 +90,7 @@ nlohmann::json case_record(const StabilityCase& c, const fs::path& dir) {
   fs::create_directories(dir);
   CaseRun run = run_case_spec(c.spec, c.allow_unstable, dir / "run");
   std::optional<CaseRun> half;
-  const bool ran = !run.refused && run.exit_code != kExitNumerical && run.result.is_object();
+  const bool ran = !run.refused && run.result.is_object() && run.result.value("status", "") != "unstable";
   if (c.half_step && ran)
     half = run_case_spec(half_step_spec(c.spec, c.backend, run.result.value("dt_s", 0.0), run.result.value("steps_per_cycle", 0L)),
                          c.allow_unstable, dir / "half_step");
@@ -138,9 +131,7 @@ int command_stability(const StabilityArgs& a) {
   // Every case must at least parse (refusals by the time-step check are results, not input errors).
   for (const auto& c : cases) {
     try {
-      nlohmann::json probe = c.spec;
-      Scene s = parse_scene(probe);
-      (void)s;
+      (void)parse_scene(c.spec);
     } catch (const SpecError& e) {
       throw SpecError("case " + c.name + " " + e.path(), std::string(e.what()).substr(e.path().size() + 2));
     }

@@ -51,7 +51,7 @@ StabilityVerdict classify_case(const CaseRun& run, const std::optional<CaseRun>&
     v.summary = run.error_path + ": " + run.error_message;
     return v;
   }
-  if (run.exit_code == 3 || run.result.value("status", "") == "unstable") {
+  if (run.result.value("status", "") == "unstable") {
     v.cls = "stopped";
     const auto& f = run.result.value("failure", nlohmann::json::object());
     v.summary = "guard \"" + f.value("kind", std::string("?")) + "\" at step " + std::to_string(f.value("step", 0L)) + ": " +
@@ -88,7 +88,7 @@ StabilityVerdict classify_case(const CaseRun& run, const std::optional<CaseRun>&
   }
 
   if (half) {
-    if (half->refused || half->exit_code == 3 || half->result.value("status", "") == "unstable") {
+    if (half->refused || half->result.value("status", "") == "unstable") {
       v.checks.push_back({"half_step", false, "the half-step rerun did not run to the end"});
     } else {
       const nlohmann::json* a = audit_of(run.result);

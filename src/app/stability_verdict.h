@@ -19,12 +19,11 @@
 
 namespace shaker {
 
-/// What one run of a case gave: refused (spec error), or a result.json with its exit status.
+/// What one run of a case gave: refused (spec error), or its result.json.
 struct CaseRun {
   bool refused = false;
   std::string error_path, error_message;  ///< when refused
-  int exit_code = 0;
-  nlohmann::json result;                  ///< result.json (when not refused)
+  nlohmann::json result;                  ///< result.json (when not refused); status "unstable" = stopped (exit 3)
 };
 
 struct OracleCheck {

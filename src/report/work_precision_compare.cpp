@@ -70,23 +70,22 @@ std::vector<WpComparison> wp_comparisons(const WpSet& s) {
                             : "unknown: no second seed at the " + name + " finest setting";
   };
 
-  n.noise = nn;
-  n.noise_source = replicate_text(nb, "native");
-  if (nb.reference < 0) n.missing = nb.ladder.empty() && nb.knobs.empty() ? "no native runs" : "no native reference (no run on the native dt ladder)";
-  else {
-    n.reference = nb.reference;
-    n.reference_label = setting_label(run_at(s, nb.reference));
-    fill_rows(n, s, nb, &run_at(s, nb.reference), {nb.reference, nb.replicate});
-  }
-
-  self.noise = bn;
-  self.noise_source = replicate_text(bb, "Box2D");
-  if (bb.reference < 0) self.missing = bb.ladder.empty() && bb.knobs.empty() ? "no Box2D runs" : "no Box2D reference (no run on the steps-per-cycle ladder)";
-  else {
-    self.reference = bb.reference;
-    self.reference_label = setting_label(run_at(s, bb.reference));
-    fill_rows(self, s, bb, &run_at(s, bb.reference), {bb.reference, bb.replicate});
-  }
+  // A backend against its own finest setting (native: the dt ladder; Box2D: self-convergence).
+  auto against_own_finest = [&](auto& c, const WpBackend& b, const NoiseFloor& noise, const std::string& name,
+                                const std::string& ladder) {
+    c.noise = noise;
+    c.noise_source = replicate_text(b, name);
+    if (b.reference < 0) {
+      c.missing = b.ladder.empty() && b.knobs.empty() ? "no " + name + " runs"
+                                                      : "no " + name + " reference (no run on the " + ladder + ")";
+      return;
+    }
+    c.reference = b.reference;
+    c.reference_label = setting_label(run_at(s, b.reference));
+    fill_rows(c, s, b, &run_at(s, b.reference), {b.reference, b.replicate});
+  };
+  against_own_finest(n, nb, nn, "native", "native dt ladder");
+  against_own_finest(self, bb, bn, "Box2D", "steps-per-cycle ladder");
 
   // The gap's error holds the seed noise of both backends: noise² = (nf_native² + nf_box2d²)/2, the
   // expected squared difference of two independent runs (each replicate difference holds 2σ²).

@@ -116,7 +116,7 @@ struct Box2DSettings {
   double static_dt = 2.5e-5;      ///< step (s) for scenes without vibration
   double wall_thickness_over_d = 5;
   double max_overlap_fraction = 0.1;  ///< runtime guard: contact penetration / smaller diameter above this stops the run
-  int overlap_check_interval = 4;     ///< steps between scans of the contact penetrations (about 3 % of a Box2D step each)
+  int overlap_check_interval = 4;     ///< steps between scans of the contact penetrations (docs/stability.md: cost)
 };
 
 struct Scene {

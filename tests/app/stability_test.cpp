@@ -37,7 +37,6 @@ TEST(StabilityVerdict, ARefusedSceneIsRefusedWithItsField) {
 
 TEST(StabilityVerdict, AGuardStopIsStoppedWithTheGuardKind) {
   CaseRun r;
-  r.exit_code = 3;
   r.result = {{"status", "unstable"}, {"failure", {{"kind", "speed"}, {"step", 512}, {"message", "m"}}}};
   auto v = classify_case(r, std::nullopt);
   EXPECT_EQ(v.cls, "stopped");

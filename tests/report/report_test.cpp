@@ -18,14 +18,8 @@ namespace {
 
 using nlohmann::json;
 namespace fx = test::report_fixture;
+using test::read_text;
 using Row = std::map<std::string, std::string>;
-
-std::string read_text(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// CSV rows as column -> cell (the report's CSVs quote only cells with commas or quotes).
 std::vector<Row> read_csv(const std::filesystem::path& f) {

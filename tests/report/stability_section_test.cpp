@@ -19,13 +19,6 @@ nlohmann::json record(const std::string& name, const std::string& cls) {
           {"wall_time_s", 1.5}};
 }
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(StabilitySection, CountsEveryClassAndDrawsOneCellPerCase) {
   nlohmann::json recs = {record("a", "stable"), record("b", "flagged"), record("c", "silently_wrong"), record("d", "refused")};
   EXPECT_EQ(stability_counts_text(recs), "4 case(s): 1 stable, 1 refused, 0 stopped, 1 flagged, 1 silently wrong");
@@ -46,7 +39,7 @@ TEST(StabilitySection, AStabilityDirectoryIsAMapNotRuns) {
   ReportSummary s = write_report({map}, dir / "report");
   EXPECT_EQ(s.runs, 0u);
   EXPECT_EQ(s.stability_maps, 1u);
-  const std::string md = slurp(dir / "report" / "report.md");
+  const std::string md = test::read_text(dir / "report" / "report.md");
   EXPECT_NE(md.find("## Stability map"), std::string::npos);
   EXPECT_NE(md.find("1 case(s): 1 stable"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir / "report" / "stability_map.svg"));

@@ -21,6 +21,7 @@ namespace shaker {
 namespace {
 
 namespace fx = test::report_fixture;
+using test::read_text;
 namespace rp = report;
 using nlohmann::json;
 
@@ -75,13 +76,6 @@ std::vector<std::string> table_row(const rp::WorkPrecisionSection& sec, const st
   for (const auto& row : sec.figure.tables.at(0).rows)
     if (row.size() > 3 && row[0].rfind(against, 0) == 0 && row[3] == value) return row;
   return {};
-}
-
-std::string read_text(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 TEST(ReportWorkPrecision, ErrorsAgainstAKnownReferenceHaveTheirClosedForms) {

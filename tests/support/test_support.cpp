@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <sys/wait.h>
 
 #include "app/stability_spec.h"
@@ -55,6 +56,13 @@ std::vector<std::pair<std::string, nlohmann::json>> experiment_scene_specs(const
     for (const auto& p : expand_sweep(j, "")) out.emplace_back(p.id, p.spec);
   }
   return out;
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace shaker::test

@@ -32,6 +32,8 @@ class TempDir {
 /// Writes `spec` as JSON to `file`.
 void write_json(const std::filesystem::path& file, const nlohmann::json& spec);
 nlohmann::json read_json(const std::filesystem::path& file);
+/// The whole file as text (empty when it cannot be read).
+std::string read_text(const std::filesystem::path& file);
 
 /// The repository's source directory (for experiments/*.json).
 std::filesystem::path source_dir();
