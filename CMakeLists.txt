@@ -28,6 +28,12 @@ endif()
 if(SHAKER_NATIVE_ARCH)
   add_compile_options(-march=native -ffp-contract=off)
 endif()
+# sqrt of a negative number need not set errno: lets the compiler vectorise std::sqrt (the native
+# pair pass). Changes no value: not one of -ffast-math's value-changing flags.
+add_compile_options(-fno-math-errno)
+# `#pragma omp simd` only (no OpenMP runtime): the native pair pass's per-contact loop, whose
+# gathers the cost model would otherwise refuse. Also when SHAKER_OPENMP is off.
+add_compile_options(-fopenmp-simd)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -53,6 +59,7 @@ endif()
 if(SHAKER_NATIVE_ARCH)
   string(APPEND SHAKER_BUILD_FLAGS " -march=native -ffp-contract=off")
 endif()
+string(APPEND SHAKER_BUILD_FLAGS " -fno-math-errno -fopenmp-simd")
 
 add_subdirectory(src)
 add_subdirectory(native_backend)

@@ -1,11 +1,18 @@
 #pragma once
 // The force pass of one step, in two parts that each thread runs on its own block of rows:
-// particle pairs from the neighbour list (written to that thread's force buffer), then the walls
-// (per particle, no write conflicts). Instantiated once per (normal role, tangential role, clamp,
+// particle pairs from the neighbour list, then the walls of the block's particles. A thread writes
+// the forces of its own rows only; a pair whose partner lies in a later block is spilled (see
+// Spill) and added by the partner's thread after a barrier, in thread order: no atomics, no
+// full-size per-thread buffers, the same bits for a given thread count. Instantiated once per (normal role, tangential role, clamp,
 // wall-load recording) combination; the choice is made once per step outside the loops
 // (see NativeBackend::compute_forces).
 
+#include <climits>
 #include <cstdint>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 #include <vector>
 
 #include "backend/wall_loads.h"
@@ -31,31 +38,107 @@ struct WallContacts {
   std::vector<std::uint8_t> touching;
 };
 
-/// Force and torque accumulators (one set per thread; thread 0 uses the particle arrays' own).
+/// Force and torque accumulators: the particle arrays' own.
 struct ForceBuffer {
   double* fx;
   double* fy;
   double* tq;
 };
 
+/// The partner's share of the pairs of one thread's block whose partner j lies beyond the block
+/// (j >= own_end): force (-Fx, -Fy) and torque on j, in the order the block met them.
+struct Spill {
+  std::vector<std::int32_t> j;
+  std::vector<double> fx, fy, tq;
+  std::size_t size = 0;
+  void reserve(std::size_t n) {
+    if (j.size() >= n) return;
+    j.resize(n);
+    for (auto* v : {&fx, &fy, &tq}) v->resize(n);
+  }
+};
+
 template <TangentialRole T>
 constexpr bool kKeepsHistory = T == TangentialRole::SpringCoulomb || T == TangentialRole::Mindlin;
 
-/// Scratch of one thread's pair pass: the list entries of its rows that touch this step.
+/// Scratch of one thread's pair pass: the list entries of its rows that touch this step, and the
+/// force, torques and new spring elongation of each.
 struct TouchingPairs {
-  std::vector<std::int32_t> entry;
+  std::vector<std::int32_t> entry, i, j;
+  std::vector<double> fx, fy, tq_i, tq_j, xi;
+  void reserve(std::size_t n) {
+    if (entry.size() >= n) return;
+    for (auto* v : {&entry, &i, &j}) v->resize(n);
+    for (auto* v : {&fx, &fy, &tq_i, &tq_j, &xi}) v->resize(n);
+  }
 };
+
+/// Pass (1) of pair_forces: the entries [k0, k1) whose pair overlaps (distance^2 < rs2, the
+/// list's (r_i + r_j)^2), compacted into hit (entry),
+/// hit_i, hit_j; a separated pair's spring is dropped (xi *= 0 or 1, exact: not a branch).
+/// Returns the number of touching entries. With AVX-512, eight entries per instruction (gathers,
+/// a mask compare, compress stores); the same comparisons and products as the scalar loop, so the
+/// two give the same bits.
+template <bool kHistory>
+std::size_t touching_entries(const double* __restrict x, const double* __restrict y, const double* __restrict rs2,
+                             const std::int32_t* __restrict owner, const std::int32_t* __restrict partner,
+                             double* __restrict xi, std::int32_t k0, std::int32_t k1, std::int32_t* __restrict hit,
+                             std::int32_t* __restrict hit_i, std::int32_t* __restrict hit_j) {
+  std::size_t hits = 0;
+  std::int32_t k = k0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m512d one = _mm512_set1_pd(1.0);
+  for (; k + 8 <= k1; k += 8) {
+    const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(owner + k));
+    const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(partner + k));
+    // The masked form with an explicit zero source: the unmasked one reads an undefined register,
+    // which GCC 12 reports as maybe-uninitialized.
+    auto gather = [](__m256i idx, const double* base) {
+      return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, idx, base, 8);
+    };
+    const __m512d dx = _mm512_sub_pd(gather(vi, x), gather(vj, x));
+    const __m512d dy = _mm512_sub_pd(gather(vi, y), gather(vj, y));
+    const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+    const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_loadu_pd(rs2 + k), _CMP_LT_OQ);
+    // Compress in a register and store all eight lanes (the scratch has 8 spare slots; lanes past
+    // the touching ones are overwritten next): a compress straight to memory is much slower on Zen 4.
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit + hits),
+                        _mm256_maskz_compress_epi32(touch, _mm256_add_epi32(_mm256_set1_epi32(k), lane)));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit_i + hits), _mm256_maskz_compress_epi32(touch, vi));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit_j + hits), _mm256_maskz_compress_epi32(touch, vj));
+    hits += static_cast<std::size_t>(__builtin_popcount(touch));
+    if constexpr (kHistory)
+      _mm512_storeu_pd(xi + k, _mm512_mul_pd(_mm512_loadu_pd(xi + k), _mm512_maskz_mov_pd(touch, one)));
+  }
+#endif
+  for (; k < k1; ++k) {
+    const std::int32_t i = owner[k], j = partner[k];
+    const double dx = x[i] - x[j], dy = y[i] - y[j];
+    const bool touch = dx * dx + dy * dy < rs2[k];
+    hit[hits] = k, hit_i[hits] = i, hit_j[hits] = j;
+    hits += touch;
+    if constexpr (kHistory) xi[k] *= static_cast<double>(touch);
+  }
+  return hits;
+}
 
 /// Pair forces of rows [i0, i1) of the half list, accumulated into `out` (for both partners).
 /// Returns the number of touching pairs.
 ///
-/// Two passes: a branch-free overlap test of every listed entry, one flat loop over the entries
-/// of the block, which compacts the touching ones; then the forces of those only. A shaken bed
-/// touches a sixth of its listed pairs and which ones changes from step to step, so a branch per
-/// entry, or an inner loop per row (2-3 entries, varying), is mispredicted at almost every row.
+/// Three passes. (1) A branch-free overlap test of every listed entry, one flat loop over the
+/// entries of the block, which compacts the touching ones: a shaken bed touches a sixth of its
+/// listed pairs and which ones changes from step to step, so a branch per entry, or an inner loop
+/// per row (2-3 entries, varying), is mispredicted at almost every row. (2) The force of each
+/// touching pair, independent of the others: no store that a later pair reads, so the compiler
+/// vectorises it (gathers; sqrt and division are correctly rounded in a vector lane as in a
+/// scalar). (3) The accumulation, in the order of a loop over rows: the same additions in the
+/// same order as one fused loop, so the split changes no bit.
+///
+/// With a `spill`, partners j >= i1 are not written but appended to it (a thread's block of rows).
 template <NormalRole N, TangentialRole T, bool Clamp>
 long pair_forces(const ParticleArrays& p, NeighbourList& nl, const PairLaw& pp, double dt, std::size_t i0,
-                 std::size_t i1, ForceBuffer out, TouchingPairs& touching_pairs) {
+                 std::size_t i1, ForceBuffer out, TouchingPairs& touching_pairs, Spill* spill = nullptr) {
   constexpr bool kHistory = kKeepsHistory<T>;
   constexpr bool kTorque = T != TangentialRole::None;
   double* __restrict fx = out.fx;
@@ -72,25 +155,22 @@ long pair_forces(const ParticleArrays& p, NeighbourList& nl, const PairLaw& pp, 
   double* __restrict xi = kHistory ? nl.history().data() : nullptr;
 
   const std::int32_t k0 = nl.row_start()[i0], k1 = nl.row_start()[i1];
-  const std::size_t listed = static_cast<std::size_t>(k1 - k0);
-  if (touching_pairs.entry.size() < listed) touching_pairs.entry.resize(listed);
+  touching_pairs.reserve(static_cast<std::size_t>(k1 - k0) + 8);  // the row sentinel; 8 lanes of a vector store
   std::int32_t* __restrict hit = touching_pairs.entry.data();
-  std::size_t hits = 0;
-  for (std::int32_t k = k0; k < k1; ++k) {
-    const std::int32_t i = owner[k], j = partner[k];
-    const double dx = x[i] - x[j], dy = y[i] - y[j], rs = r[i] + r[j];
-    const bool touch = dx * dx + dy * dy < rs * rs;
-    hit[hits] = k;
-    hits += touch;
-    // Separated: the spring is dropped. A multiply by 1 or 0, not a branch (x 1 is exact).
-    if constexpr (kHistory) xi[k] *= static_cast<double>(touch);
-  }
+  std::int32_t* __restrict hit_i = touching_pairs.i.data();
+  std::int32_t* __restrict hit_j = touching_pairs.j.data();
+  const std::size_t hits =
+      touching_entries<kHistory>(x, y, nl.touch_distance2().data(), owner, partner, xi, k0, k1, hit, hit_i, hit_j);
+  hit_i[hits] = -1;  // no row: the last touching pair ends its row
 
-  // A row's own forces are summed apart and added once, after its last touching pair, as in a
-  // loop over rows: the same additions in the same order, so the two-pass split changes no bit.
-  double fxi = 0, fyi = 0, tqi = 0;
+  double* __restrict cfx = touching_pairs.fx.data();
+  double* __restrict cfy = touching_pairs.fy.data();
+  double* __restrict ti = touching_pairs.tq_i.data();
+  double* __restrict tj = touching_pairs.tq_j.data();
+  double* __restrict xin = touching_pairs.xi.data();
+#pragma omp simd
   for (std::size_t h = 0; h < hits; ++h) {
-    const std::int32_t k = hit[h], i = owner[k], j = partner[k];
+    const std::int32_t k = hit[h], i = hit_i[h], j = hit_j[h];
     const double dx = x[i] - x[j], dy = y[i] - y[j], rs = r[i] + r[j];
     const double dist = std::sqrt(dx * dx + dy * dy), inv = 1.0 / dist;
     const double nx = dx * inv, ny = dy * inv, delta = rs - dist;
@@ -100,17 +180,31 @@ long pair_forces(const ParticleArrays& p, NeighbourList& nl, const PairLaw& pp, 
     double ft = 0;
     if constexpr (kTorque) {
       const double ut = -dvx * ny + dvy * nx - (w[i] * r[i] + w[j] * r[j]);
-      double unused = 0;
-      ft = tangential_force<T>(ut, fn, delta, dt, kHistory ? xi[k] : unused, pp);
+      double spring = kHistory ? xi[k] : 0.0;
+      ft = tangential_force<T>(ut, fn, delta, dt, spring, pp);
+      if constexpr (kHistory) xin[h] = spring;
+      ti[h] = r[i] * ft, tj[h] = r[j] * ft;
     }
-    const double cfx = fn * nx - ft * ny, cfy = fn * ny + ft * nx;
-    fxi += cfx, fyi += cfy;
-    fx[j] -= cfx, fy[j] -= cfy;
-    if constexpr (kTorque) {
-      tqi -= r[i] * ft;
-      tq[j] -= r[j] * ft;
+    cfx[h] = fn * nx - ft * ny, cfy[h] = fn * ny + ft * nx;
+  }
+
+  // A row's own forces are summed apart and added once, after its last touching pair.
+  if (spill) spill->reserve(hits), spill->size = 0;
+  const std::int32_t own_end = spill ? static_cast<std::int32_t>(i1) : INT32_MAX;
+  double fxi = 0, fyi = 0, tqi = 0;
+  for (std::size_t h = 0; h < hits; ++h) {
+    const std::int32_t k = hit[h], i = hit_i[h], j = hit_j[h];
+    if constexpr (kHistory) xi[k] = xin[h];
+    fxi += cfx[h], fyi += cfy[h];
+    if (j < own_end) {
+      fx[j] -= cfx[h], fy[j] -= cfy[h];
+      if constexpr (kTorque) tq[j] -= tj[h];
+    } else {
+      const std::size_t u = spill->size++;
+      spill->j[u] = j, spill->fx[u] = -cfx[h], spill->fy[u] = -cfy[h], spill->tq[u] = kTorque ? -tj[h] : 0.0;
     }
-    const bool last = h + 1 == hits || owner[hit[h + 1]] != i;
+    if constexpr (kTorque) tqi -= ti[h];
+    const bool last = hit_i[h + 1] != i;
     fx[i] += last ? fxi : 0.0, fy[i] += last ? fyi : 0.0;  // + 0.0 is exact
     fxi = last ? 0.0 : fxi, fyi = last ? 0.0 : fyi;
     if constexpr (kTorque) {

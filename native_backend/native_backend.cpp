@@ -70,7 +70,7 @@ class NativeBackend final : public Backend {
   bool rotation_ = true;        ///< false when nothing can apply a torque
   bool record_ = false;
   int threads_ = 1;
-  std::vector<std::vector<double>> buffers_;   ///< per-thread force buffers (threads > 1)
+  std::vector<Spill> spills_;                  ///< per-thread pairs aimed at later blocks (threads > 1)
   std::vector<WallLoads> thread_loads_;
   std::vector<TouchingPairs> touching_;        ///< per-thread scratch of the pair pass
   std::vector<std::size_t> row_split_;
@@ -127,7 +127,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   limits_.dt = plan_.dt;
   limits_.energy_scale = ke0 + 0.5 * mass * aw * aw + mass * s.gravity * std::max(top, s.particles.d_mean());
   if (threads_ > 1) {
-    buffers_.assign(static_cast<std::size_t>(threads_), std::vector<double>(3 * n, 0.0));
+    spills_.resize(static_cast<std::size_t>(threads_));
     thread_loads_.assign(static_cast<std::size_t>(threads_), WallLoads{});
   }
   if (!nl_.build(p_.x, p_.y, p_.r)) throw SpecError("/particles", "non-finite initial particle position");
@@ -151,7 +151,9 @@ void NativeBackend::force_step() {
   }
 #ifdef SHAKER_HAVE_OPENMP
   // Deterministic for a given thread count: thread t owns a fixed block of rows (balanced by list
-  // entries) and its own force buffer; buffers are summed in thread order, never atomically.
+  // entries) and writes the forces of those particles only; a pair whose partner lies in a later
+  // block is spilled, and after one barrier each thread adds the spills aimed at its block, from
+  // the threads before it in thread order. No atomics, no per-thread copy of the force arrays.
   const int nt = threads_;
   const auto& start = nl_.row_start();
   std::vector<std::size_t>& rows = row_split_;
@@ -163,33 +165,30 @@ void NativeBackend::force_step() {
   }
   long pair_contacts[64] = {0}, wall_contacts[64] = {0};
   WallLoads* local = thread_loads_.data();
+  const std::int32_t* cand = wall_candidates_.index().data();
+  const std::size_t nc = wall_candidates_.index().size();
 #pragma omp parallel num_threads(nt)
   {
     const int t = omp_get_thread_num();
-    ForceBuffer buf{fx, fy, tq};
-    if (t == 0) {
-      for (std::size_t i = 0; i < n; ++i) fx[i] = 0, fy[i] = -g * m[i], tq[i] = 0;
-    } else {
-      auto& b = buffers_[static_cast<std::size_t>(t)];
-      std::fill(b.begin(), b.end(), 0.0);
-      buf = {b.data(), b.data() + n, b.data() + 2 * n};
-    }
-    pair_contacts[t] = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, rows[t], rows[t + 1], buf,
-                                               touching_[static_cast<std::size_t>(t)]);
-#pragma omp barrier
-#pragma omp for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      for (int u = 1; u < nt; ++u) {
-        const double* b = buffers_[static_cast<std::size_t>(u)].data();
-        fx[i] += b[i], fy[i] += b[n + i], tq[i] += b[2 * n + i];
-      }
-    // Walls: per particle, no conflicts; loads summed per thread, then in thread order.
+    const std::size_t r0 = rows[t], r1 = rows[t + 1];
+    for (std::size_t i = r0; i < r1; ++i) fx[i] = 0, fy[i] = -g * m[i], tq[i] = 0;
+    Spill& spill = spills_[static_cast<std::size_t>(t)];
+    pair_contacts[t] = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, r0, r1, {fx, fy, tq},
+                                               touching_[static_cast<std::size_t>(t)], t + 1 < nt ? &spill : nullptr);
+    // Walls of this block's particles (candidates are in ascending order).
     local[t].clear();
-    const std::size_t nc = wall_candidates_.index().size();
-    const std::size_t chunk = (nc + static_cast<std::size_t>(nt) - 1) / static_cast<std::size_t>(nt);
-    const std::size_t w0 = std::min(nc, chunk * static_cast<std::size_t>(t)), w1 = std::min(nc, w0 + chunk);
-    wall_contacts[t] = wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, wall_candidates_.index().data(), w0,
-                                                        w1, local[t]);
+    const std::size_t w0 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r0)) - cand);
+    const std::size_t w1 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r1)) - cand);
+    wall_contacts[t] = wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, cand, w0, w1, local[t]);
+#pragma omp barrier
+    for (int u = 0; u < t; ++u) {
+      const Spill& sp = spills_[static_cast<std::size_t>(u)];
+      for (std::size_t e = 0; e < sp.size; ++e) {
+        const auto j = static_cast<std::size_t>(sp.j[e]);
+        if (j < r0 || j >= r1) continue;
+        fx[j] += sp.fx[e], fy[j] += sp.fy[e], tq[j] += sp.tq[e];
+      }
+    }
   }
   contacts_ = 0;
   for (int t = 0; t < nt; ++t) {
@@ -307,6 +306,8 @@ nlohmann::json NativeBackend::active() const {
   const bool history = !nl_.history().empty() || !wc_.xi[0].empty();
   std::size_t bytes = nl_.bytes() + wall_candidates_.bytes() + p_.size() * (12 * sizeof(double) + 1);
   for (const auto& v : wc_.xi) bytes += v.capacity() * sizeof(double);
+  for (const auto& t : touching_) bytes += t.entry.capacity() * (3 * sizeof(std::int32_t) + 5 * sizeof(double));
+  for (const auto& sp : spills_) bytes += sp.j.capacity() * (sizeof(std::int32_t) + 3 * sizeof(double));
   return {{"contact_model", law_.model.name},
           {"force_kernels", {{"normal", to_string(law_.model.normal)},
                              {"damping", to_string(law_.model.damping)},

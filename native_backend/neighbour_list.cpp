@@ -94,6 +94,11 @@ bool NeighbourList::build(const std::vector<double>& x, const std::vector<double
   i_.resize(j_.size());
   for (std::size_t i = 0; i < n; ++i)
     std::fill(i_.begin() + start_[i], i_.begin() + start_[i + 1], static_cast<std::int32_t>(i));
+  rs2_.resize(j_.size());
+  for (std::size_t k = 0; k < j_.size(); ++k) {
+    const double rs = r[static_cast<std::size_t>(i_[k])] + r[static_cast<std::size_t>(j_[k])];
+    rs2_[k] = rs * rs;
+  }
   x_ref_ = x;
   y_ref_ = y;
   return true;
@@ -101,7 +106,7 @@ bool NeighbourList::build(const std::vector<double>& x, const std::vector<double
 
 std::size_t NeighbourList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  return cap(start_) + cap(j_) + cap(i_) + cap(xi_) + cap(x_ref_) + cap(y_ref_) + cap(cell_start_) + cap(cell_items_) +
+  return cap(start_) + cap(j_) + cap(i_) + cap(xi_) + cap(rs2_) + cap(x_ref_) + cap(y_ref_) + cap(cell_start_) + cap(cell_items_) +
          cap(cell_of_) + cap(new_start_) + cap(new_j_) + cap(new_xi_);
 }
 

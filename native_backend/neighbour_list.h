@@ -32,6 +32,8 @@ class NeighbourList {
   /// Row (first particle i) of each entry: lets the force pass run one flat loop over entries,
   /// with no inner loop whose varying trip count would mispredict at almost every row.
   const std::vector<std::int32_t>& owner() const { return i_; }
+  /// (r_i + r_j)^2 of each entry: the touch test reads it in order instead of gathering two radii.
+  const std::vector<double>& touch_distance2() const { return rs2_; }
   std::vector<double>& history() { return xi_; }  ///< empty when !keep_history
   const std::vector<double>& history() const { return xi_; }
   long rebuilds() const { return rebuilds_; }
@@ -43,7 +45,7 @@ class NeighbourList {
   double skin_;
   bool keep_history_;
   std::vector<std::int32_t> start_, j_, i_;
-  std::vector<double> xi_;
+  std::vector<double> xi_, rs2_;
   std::vector<double> x_ref_, y_ref_;
   // Scratch reused across builds (no allocation in steady state).
   std::vector<std::int32_t> cell_start_, cell_items_, cell_of_, new_start_, new_j_;

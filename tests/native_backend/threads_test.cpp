@@ -1,6 +1,6 @@
 // The OpenMP path of the native force pass: bitwise reproducible for a given thread count (fixed
-// row blocks, per-thread buffers summed in thread order, no atomics), and the same physics as one
-// thread up to the order of the additions.
+// row blocks, partners in later blocks spilled and added in thread order, no atomics), and the same
+// physics as one thread up to the order of the additions.
 
 #include <cmath>
 
@@ -46,7 +46,37 @@ TEST(NativeThreads, TwoThreadsGiveBitwiseIdenticalRuns) {
   for (int w = 0; w < 3; ++w) EXPECT_EQ(a->wall_loads().wall[w].fy, b->wall_loads().wall[w].fy);
 }
 
-TEST(NativeThreads, TwoThreadsMatchOneThreadUpToRoundingOnADenseBed) {
+Scene compressed_lattice();
+
+TEST(NativeThreads, TwoAndThreeThreadsMatchOneThreadUpToRoundingOnADenseBed) {
+  for (int threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    const Scene s = compressed_lattice();
+    auto one = create_native_backend(s, 1), two = create_native_backend(s, threads);
+    advance(*one, 0, 20);
+    advance(*two, 0, 20);
+    EXPECT_GT(one->contact_count(), 500);
+    EXPECT_EQ(one->contact_count(), two->contact_count());
+    ParticleState a, b;
+    one->read_state(a);
+    two->read_state(b);
+    double dx = 0, dv = 0, vmax = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      dx = std::max(dx, std::abs(a.x[i] - b.x[i]) + std::abs(a.y[i] - b.y[i]));
+      dv = std::max(dv, std::abs(a.vx[i] - b.vx[i]) + std::abs(a.vy[i] - b.vy[i]) + std::abs(a.omega[i] - b.omega[i]) * 5e-4);
+      vmax = std::max(vmax, std::abs(a.vx[i]) + std::abs(a.vy[i]));
+    }
+    EXPECT_GT(vmax, 1e-3) << "the compressed lattice should be expanding";
+    EXPECT_LT(dx, 1e-15) << "m; positions are ~1e-2 m";
+    EXPECT_LT(dv, 1e-10 * vmax);
+    double fy1 = 0, fy2 = 0;
+    for (int w = 0; w < 3; ++w) fy1 += one->wall_loads().wall[w].fy, fy2 += two->wall_loads().wall[w].fy;
+    EXPECT_NEAR(fy1, fy2, 1e-9 * std::abs(fy1));
+    EXPECT_NE(fy1, 0.0);
+  }
+}
+
+Scene compressed_lattice() {
   // A compressed lattice (pitch 0.995 d_mean, diameters 0.9-1.1 mm): every particle touches its
   // neighbours from the first step. The thread count changes only the order of the additions, so
   // after a few steps the states agree to rounding (a trajectory over many collisions would not:
@@ -59,33 +89,12 @@ TEST(NativeThreads, TwoThreadsMatchOneThreadUpToRoundingOnADenseBed) {
     list.push_back({{"x", (col + 0.75 + 0.5 * (row % 2)) * pitch}, {"y", (row * std::sqrt(3.0) / 2 + 0.55) * pitch},
                     {"d", rng.uniform(0.9e-3, 1.1e-3)}});
   }
-  const Scene s = parse_scene(nlohmann::json{{"particles", {{"list", list}, {"density", 2500}}},
-                                             {"container", {{"width", 21.5 * pitch}, {"wall_height", 0.1}}},
-                                             {"vibration", {{"frequency", 20}, {"amplitude_over_d", 1.0}}},
-                                             {"materials", test::table1_materials()},
-                                             {"time_step", {{"dt", 3.504e-6}}},
-                                             {"run", {{"settle", false}, {"warmup_cycles", 1}, {"measure_cycles", 1}}}});
-  auto one = create_native_backend(s, 1), two = create_native_backend(s, 2);
-  advance(*one, 0, 20);
-  advance(*two, 0, 20);
-  EXPECT_GT(one->contact_count(), 500);
-  EXPECT_EQ(one->contact_count(), two->contact_count());
-  ParticleState a, b;
-  one->read_state(a);
-  two->read_state(b);
-  double dx = 0, dv = 0, vmax = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    dx = std::max(dx, std::abs(a.x[i] - b.x[i]) + std::abs(a.y[i] - b.y[i]));
-    dv = std::max(dv, std::abs(a.vx[i] - b.vx[i]) + std::abs(a.vy[i] - b.vy[i]) + std::abs(a.omega[i] - b.omega[i]) * 5e-4);
-    vmax = std::max(vmax, std::abs(a.vx[i]) + std::abs(a.vy[i]));
-  }
-  EXPECT_GT(vmax, 1e-3) << "the compressed lattice should be expanding";
-  EXPECT_LT(dx, 1e-15) << "m; positions are ~1e-2 m";
-  EXPECT_LT(dv, 1e-10 * vmax);
-  double fy1 = 0, fy2 = 0;
-  for (int w = 0; w < 3; ++w) fy1 += one->wall_loads().wall[w].fy, fy2 += two->wall_loads().wall[w].fy;
-  EXPECT_NEAR(fy1, fy2, 1e-9 * std::abs(fy1));
-  EXPECT_NE(fy1, 0.0);
+  return parse_scene(nlohmann::json{{"particles", {{"list", list}, {"density", 2500}}},
+                                     {"container", {{"width", 21.5 * pitch}, {"wall_height", 0.1}}},
+                                     {"vibration", {{"frequency", 20}, {"amplitude_over_d", 1.0}}},
+                                     {"materials", test::table1_materials()},
+                                     {"time_step", {{"dt", 3.504e-6}}},
+                                     {"run", {{"settle", false}, {"warmup_cycles", 1}, {"measure_cycles", 1}}}});
 }
 
 }  // namespace
