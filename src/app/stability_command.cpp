@@ -29,25 +29,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// One run of a scene spec into dir; a SpecError (bad or refused scene) is a result, not an abort.
-CaseRun run_case_spec(const nlohmann::json& spec, bool allow_unstable, const fs::path& dir) {
-  CaseRun out;
-  try {
-    Scene s = parse_scene(spec);
-    s.allow_unstable = allow_unstable;  // creating the backend runs its time-step check
-    RunOptions opt;
-    opt.quiet = true;
-    opt.out_dir = dir;
-    out.result = run_scene(s, find_backend(s.backend, "/backend"), opt).result;
-  } catch (const SpecError& e) {
-    out.refused = true;
-    out.error_path = e.path();
-    out.error_message = std::string(e.what()).substr(e.path().size() + 2);
-    write_file_atomic(dir / "refused.json", nlohmann::json{{"path", out.error_path}, {"message", out.error_message}}.dump(1));
-  }
-  return out;
-}
-
 /// A run of a case as stored by run_case_spec (refused.json, or result.json), for reclassifying.
 std::optional<CaseRun> load_case_run(const fs::path& dir) {
   CaseRun r;
@@ -62,6 +43,39 @@ std::optional<CaseRun> load_case_run(const fs::path& dir) {
   return r;
 }
 
+/// One run of a scene spec into dir; a SpecError (bad or refused scene) is a result, not an abort.
+/// A run already stored in dir for the same input (input.json, or a result.json whose source spec
+/// matches, from before input.json was written) is read back, not rerun: a case that gains seed
+/// replicates reruns only the new seeds.
+CaseRun run_case_spec(const nlohmann::json& spec, bool allow_unstable, const fs::path& dir) {
+  const nlohmann::json input = {{"spec", spec}, {"allow_unstable", allow_unstable}};
+  if (auto stored = load_case_run(dir)) {
+    bool same = false;
+    if (fs::exists(dir / "input.json")) same = load_json_file((dir / "input.json").string()) == input;
+    else same = !stored->refused && stored->result.contains("spec") && stored->result["spec"].value("source", nlohmann::json()) == spec;
+    if (same) return *stored;
+  }
+  CaseRun out;
+  fs::create_directories(dir);
+  fs::remove(dir / "refused.json");
+  try {
+    Scene s = parse_scene(spec);
+    s.allow_unstable = allow_unstable;  // creating the backend runs its time-step check
+    RunOptions opt;
+    opt.quiet = true;
+    opt.out_dir = dir;
+    out.result = run_scene(s, find_backend(s.backend, "/backend"), opt).result;
+  } catch (const SpecError& e) {
+    out.refused = true;
+    out.error_path = e.path();
+    out.error_message = std::string(e.what()).substr(e.path().size() + 2);
+    fs::remove(dir / "result.json");
+    write_file_atomic(dir / "refused.json", nlohmann::json{{"path", out.error_path}, {"message", out.error_message}}.dump(1));
+  }
+  write_file_atomic(dir / "input.json", input.dump(1));
+  return out;
+}
+
 bool has_verdict(const fs::path& file, const nlohmann::json& definition, nlohmann::json& record) {
   if (!fs::exists(file)) return false;
   try {
@@ -72,36 +86,58 @@ bool has_verdict(const fs::path& file, const nlohmann::json& definition, nlohman
   }
 }
 
+/// Where seed replicate k of a case keeps its run and its half-step rerun.
+fs::path replicate_dir(const fs::path& dir, int k) { return k == 0 ? dir : dir / ("seed+" + std::to_string(k)); }
+
+bool ran_to_end(const CaseRun& r) { return !r.refused && r.result.is_object() && r.result.value("status", "") != "unstable"; }
+
 /// The case's verdict record: the stored one (reclassified from the stored runs if the classifier
-/// changed), or a fresh run of the case and its half-step rerun.
+/// changed), or the case's runs (each seed replicate and its half-step rerun; stored runs of the
+/// same input are reused) and their verdict.
 nlohmann::json case_record(const StabilityCase& c, const fs::path& dir) {
   const nlohmann::json def = c.to_json();
   nlohmann::json record;
   if (has_verdict(dir / "verdict.json", def, record)) {
-    if (record.value("classifier", 0) != kClassifierVersion)
-      if (auto run = load_case_run(dir / "run")) {
-        record["verdict"] = classify_case(*run, load_case_run(dir / "half_step")).to_json();
+    if (record.value("classifier", 0) != kClassifierVersion) {
+      std::vector<CaseRun> runs, halves;
+      for (int k = 0; k < c.replicates; ++k) {
+        if (auto r = load_case_run(replicate_dir(dir, k) / "run")) runs.push_back(*r);
+        else break;
+        if (auto h = load_case_run(replicate_dir(dir, k) / "half_step")) halves.push_back(*h);
+      }
+      if (!runs.empty()) {
+        record["verdict"] = classify_case(runs, halves).to_json();
         record["classifier"] = kClassifierVersion;
         write_file_atomic(dir / "verdict.json", record.dump(1));
       }
+    }
     return record;
   }
-  const auto c0 = std::chrono::steady_clock::now();
   fs::create_directories(dir);
-  CaseRun run = run_case_spec(c.spec, c.allow_unstable, dir / "run");
-  std::optional<CaseRun> half;
-  const bool ran = !run.refused && run.result.is_object() && run.result.value("status", "") != "unstable";
-  if (c.half_step && ran)
-    half = run_case_spec(half_step_spec(c.spec, c.backend, run.result.value("dt_s", 0.0), run.result.value("steps_per_cycle", 0L)),
-                         c.allow_unstable, dir / "half_step");
-  StabilityVerdict v = classify_case(run, half);
-  if (!run.result.is_object()) run.result = nlohmann::json::object();
+  std::vector<CaseRun> runs, halves;
+  double wall = 0;
+  for (int k = 0; k < c.replicates; ++k) {
+    const fs::path d = replicate_dir(dir, k);
+    const nlohmann::json spec = replicate_spec(c.spec, k);
+    runs.push_back(run_case_spec(spec, c.allow_unstable, d / "run"));
+    const CaseRun& run = runs.back();
+    wall += run.result.is_object() ? run.result.value("wall_time_s", 0.0) : 0.0;
+    if (!ran_to_end(run)) break;  // refused or stopped: the case's class, no further seed needed
+    if (c.half_step) {
+      halves.push_back(run_case_spec(half_step_spec(spec, c.backend, run.result.value("dt_s", 0.0),
+                                                    run.result.value("steps_per_cycle", 0L)),
+                                     c.allow_unstable, d / "half_step"));
+      wall += halves.back().result.is_object() ? halves.back().result.value("wall_time_s", 0.0) : 0.0;
+    }
+  }
+  StabilityVerdict v = classify_case(runs, halves);
+  const nlohmann::json first = runs[0].result.is_object() ? runs[0].result : nlohmann::json::object();
   record = {{"case", def},
             {"verdict", v.to_json()},
-            {"particles", run.result.value("particles", 0)},
-            {"dt_s", run.result.value("dt_s", 0.0)},
-            {"steps_per_cycle", run.result.value("steps_per_cycle", 0L)},
-            {"wall_time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count()},
+            {"particles", first.value("particles", 0)},
+            {"dt_s", first.value("dt_s", 0.0)},
+            {"steps_per_cycle", first.value("steps_per_cycle", 0L)},
+            {"wall_time_s", wall},  // the runs' own times, summed (reused runs count their stored time)
             {"classifier", kClassifierVersion}};
   write_file_atomic(dir / "verdict.json", record.dump(1));
   return record;
@@ -139,7 +175,8 @@ int command_stability(const StabilityArgs& a) {
   if (a.dry_run) {
     for (const auto& c : cases)
       std::cout << c.name << "\t" << c.backend << "\t" << c.axis << "\t" << c.value << (c.allow_unstable ? "\t(allow_unstable)" : "")
-                << (c.half_step ? "" : "\t(no half-step rerun)") << "\n";
+                << (c.half_step ? "" : "\t(no half-step rerun)")
+                << (c.replicates > 1 ? "\t(" + std::to_string(c.replicates) + " seeds)" : std::string()) << "\n";
     std::cout << cases.size() << " case(s)\n";
     return kExitOk;
   }

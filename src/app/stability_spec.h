@@ -18,6 +18,7 @@ struct StabilityCase {
   nlohmann::json set;        ///< dotted field path -> value (null removes the field)
   bool allow_unstable = false;  ///< run past the native time-step check (the runtime guards and the oracles judge)
   bool half_step = true;     ///< rerun at half the step and compare (off only where stated, for cost)
+  int replicates = 1;        ///< seeds per step (seed, seed + 1, ...): the half-step check's noise model
   std::string note;          ///< why the case is there, shown in the table
   nlohmann::json spec;       ///< the resolved scene spec of the case (base + backend + set)
   nlohmann::json to_json() const;
@@ -25,6 +26,7 @@ struct StabilityCase {
 
 struct StabilitySpec {
   std::string description;
+  int replicates = 1;  ///< the cases' default seed replicates
   std::vector<StabilityCase> cases;
 };
 
@@ -33,6 +35,9 @@ StabilitySpec parse_stability_spec(const nlohmann::json& j);
 
 /// Applies one dotted-path override (null erases the field) to a spec.
 void apply_field(nlohmann::json& spec, const std::string& dotted_path, const nlohmann::json& value);
+
+/// The same scene with seed + k (the k-th seed replicate; k = 0 is the scene itself).
+nlohmann::json replicate_spec(const nlohmann::json& spec, int k);
 
 /// The same scene at half the step: native dt / 2 (from the run's own dt), Box2D twice the steps per cycle.
 nlohmann::json half_step_spec(const nlohmann::json& spec, const std::string& backend, double dt, long steps_per_cycle);

@@ -41,24 +41,24 @@ nlohmann::json stability_counts(const nlohmann::json& records) {
 
 Table stability_table(const nlohmann::json& records) {
   Table t;
-  t.header = {"backend", "axis", "value", "class", "what the oracles or guards said", "run time (s)"};
+  t.header = {"backend", "axis", "value", "seeds", "class", "what the oracles or guards said", "run time (s)"};
   for (const auto& r : records) {
     const auto& c = r["case"];
     char time[32];
     std::snprintf(time, sizeof time, "%.1f", r.value("wall_time_s", 0.0));
     t.rows.push_back({c["backend"].get<std::string>(), c["axis"].get<std::string>(), c["value"].get<std::string>(),
-                      label(r["verdict"]["class"]), r["verdict"]["summary"].get<std::string>(), time});
+                      std::to_string(c.value("replicates", 1)), label(r["verdict"]["class"]), r["verdict"]["summary"].get<std::string>(), time});
   }
   return t;
 }
 
 std::string stability_csv(const nlohmann::json& records) {
-  Csv csv({"name", "backend", "axis", "value", "allow_unstable", "half_step", "class", "summary", "wall_time_s"});
+  Csv csv({"name", "backend", "axis", "value", "allow_unstable", "half_step", "replicates", "class", "summary", "wall_time_s"});
   for (const auto& r : records) {
     const auto& c = r["case"];
     csv.row({c["name"].get<std::string>(), c["backend"].get<std::string>(), c["axis"].get<std::string>(),
              c["value"].get<std::string>(), c.value("allow_unstable", false) ? "1" : "0", c.value("half_step", true) ? "1" : "0",
-             r["verdict"]["class"].get<std::string>(), r["verdict"]["summary"].get<std::string>(),
+             std::to_string(c.value("replicates", 1)), r["verdict"]["class"].get<std::string>(), r["verdict"]["summary"].get<std::string>(),
              std::to_string(r.value("wall_time_s", 0.0))});
   }
   return csv.str();

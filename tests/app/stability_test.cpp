@@ -92,6 +92,72 @@ TEST(StabilitySpec, ANullOverrideRemovesTheFieldAndOthersAreSet) {
   EXPECT_DOUBLE_EQ(spec["time_step"]["fraction_of_contact_time"].get<double>(), 0.1);
 }
 
+// Seed replicates: a bed is chaotic, so the half-step check compares seed ensembles.
+std::vector<CaseRun> seeds(std::initializer_list<double> com) {
+  std::vector<CaseRun> out;
+  for (double c : com) out.push_back(ran(audit_block(0.01, c, 0.01, 1e-6, 1e-8)));
+  return out;
+}
+
+TEST(StabilityVerdict, AHalfStepShiftWithinTheSeedToSeedSpreadIsStable) {
+  // One seed each: |10.2 - 10.4| = 0.2 > 3 sqrt(2) 0.01 + 0.1 = 0.142 fails. With three seeds the
+  // ensembles' spread (sd 0.13 and 0.15, se 0.075 and 0.087) gives a tolerance 0.445 > |10.147 - 10.3|.
+  EXPECT_EQ(classify_case(seeds({10.2}), seeds({10.4})).cls, "silently_wrong");
+  auto v = classify_case(seeds({10.2, 10.25, 10.0}), seeds({10.4, 10.35, 10.15}));
+  EXPECT_EQ(v.cls, "stable") << v.summary;
+}
+
+TEST(StabilityVerdict, AHalfStepShiftBeyondTheSeedToSeedSpreadIsSilentlyWrong) {
+  // sd 0.05 per ensemble -> tolerance 3 sqrt(2) 0.029 + 0.1 = 0.222 < |10.1 - 11.1|.
+  auto v = classify_case(seeds({10.05, 10.1, 10.15}), seeds({11.05, 11.1, 11.15}));
+  EXPECT_EQ(v.cls, "silently_wrong");
+  EXPECT_NE(v.summary.find("3 seeds each"), std::string::npos) << v.summary;
+}
+
+TEST(StabilityVerdict, ThreeSeedsThatAgreeByChanceDoNotShrinkTheToleranceBelowTheRunsOwnErrors) {
+  // Identical seed means (sd 0) fall back to the runs' own standard errors: 3 sqrt(2) (0.3 / sqrt 3) + 0.1.
+  std::vector<CaseRun> a, b;
+  for (int k = 0; k < 3; ++k) {
+    a.push_back(ran(audit_block(0.01, 10.0, 0.3, 1e-6, 1e-8)));
+    b.push_back(ran(audit_block(0.01, 10.7, 0.3, 1e-6, 1e-8)));
+  }
+  EXPECT_EQ(classify_case(a, b).cls, "stable");  // 0.7 <= 0.835
+}
+
+TEST(StabilityVerdict, AGuardStopOfALaterSeedMakesTheCaseStoppedAndNamesTheSeed) {
+  auto runs = seeds({10.0, 10.1});
+  runs[1].result = {{"status", "unstable"}, {"failure", {{"kind", "overlap"}, {"step", 99}, {"message", "m"}}}};
+  auto v = classify_case(runs, {});
+  EXPECT_EQ(v.cls, "stopped");
+  EXPECT_NE(v.summary.find("seed +1"), std::string::npos) << v.summary;
+}
+
+TEST(StabilityVerdict, AGuardStopOfAHalfStepRerunIsStoppedNotSilentlyWrong) {
+  auto runs = seeds({10.0, 10.1}), halves = seeds({10.0, 10.1});
+  halves[1].result = {{"status", "unstable"}, {"failure", {{"kind", "escape"}, {"step", 7}, {"message", "over a side wall"}}}};
+  auto v = classify_case(runs, halves);
+  EXPECT_EQ(v.cls, "stopped");
+  EXPECT_NE(v.summary.find("half step, seed +1: guard \"escape\""), std::string::npos) << v.summary;
+}
+
+TEST(StabilitySpec, ReplicatesDefaultFromTheTopLevelAndAreRangeChecked) {
+  nlohmann::json j = {{"base", {{"seed", 7}}}, {"replicates", 3},
+                      {"cases", {{{"name", "a"}, {"axis", "x"}, {"value", "1"}, {"backend", "native"}},
+                                 {{"name", "b"}, {"axis", "x"}, {"value", "2"}, {"backend", "native"}, {"replicates", 1}}}}};
+  auto s = parse_stability_spec(j);
+  EXPECT_EQ(s.cases[0].replicates, 3);
+  EXPECT_EQ(s.cases[1].replicates, 1);
+  EXPECT_EQ(replicate_spec(s.cases[0].spec, 2)["seed"], 9);
+  j["cases"][1]["replicates"] = 0;
+  try {
+    parse_stability_spec(j);
+    FAIL() << "replicates 0 accepted";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.path(), "/cases/1/replicates");
+    EXPECT_NE(std::string(e.what()).find("[1, 20]"), std::string::npos);
+  }
+}
+
 TEST(StabilitySpec, HalfStepHalvesNativeDtAndDoublesBox2DSteps) {
   nlohmann::json s = {{"time_step", {{"fraction_of_contact_time", 0.1}}}};
   EXPECT_DOUBLE_EQ(half_step_spec(s, "native", 4e-6, 100)["time_step"]["dt"].get<double>(), 2e-6);
@@ -122,6 +188,17 @@ TEST(StabilityCommand, ClassifiesARefusedStepAndAStableBedAndWritesTheMap) {
   EXPECT_EQ(doc["cases"][1]["verdict"]["class"], "refused");
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "stability_map.svg"));
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "ok" / "half_step" / "result.json"));
+
+  // Adding a seed replicate reruns only the new seed: the stored first seed is read back.
+  const auto stamp = std::filesystem::last_write_time(dir / "out" / "ok" / "run" / "result.json");
+  spec["cases"][0]["replicates"] = 2;
+  test::write_json(dir / "s.json", spec);
+  a.only = "ok";
+  ASSERT_EQ(command_stability(a), 0);
+  EXPECT_EQ(std::filesystem::last_write_time(dir / "out" / "ok" / "run" / "result.json"), stamp);
+  auto rep = test::read_json(dir / "out" / "ok" / "seed+1" / "run" / "result.json");
+  EXPECT_EQ(rep["seed"], base["seed"].get<int>() + 1);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "ok" / "seed+1" / "half_step" / "result.json"));
 }
 
 }  // namespace
