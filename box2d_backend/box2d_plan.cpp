@@ -113,6 +113,18 @@ Box2DPlan plan_box2d(const Scene& s) {
     // threshold is above that.
     p.threshold_warning = "e_max = 1 and threshold <= g dt: resting contacts bounce and gain g dt per bounce";
   }
+  // A threshold the user set below the bound was found silently wrong by the stability map (e = 0.98,
+  // threshold 0: the bed's kinetic energy moves 14 % at half the step, beyond the seed-to-seed
+  // spread): refused unless the scene allows unstable settings.
+  if (!p.threshold_warning.empty() && s.box2d.restitution_threshold && !s.allow_unstable) {
+    std::ostringstream m;
+    m << "restitution_threshold = " << p.restitution_threshold << " m/s: " << p.threshold_warning
+      << ", and the bed's energy then depends on the step (docs/stability.md); allowed: restitution_threshold ";
+    if (std::isfinite(p.micro_bounce_bound)) m << ">= " << p.micro_bounce_bound << " m/s (g dt / (1 - e_max))";
+    else m << "> " << gh << " m/s (g dt, e_max = 1)";
+    m << ", or leave it out (default 1.5 g dt / (1 - e_max)), or pass --allow-unstable";
+    throw SpecError("/box2d/restitution_threshold", m.str());
+  }
 
   p.wall_thickness = s.box2d.wall_thickness_over_d * d;
   p.wall_skin = p.units.length_si(b2_polygonRadius);

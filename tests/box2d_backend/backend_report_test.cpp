@@ -53,7 +53,11 @@ TEST(Box2DReport, RestitutionFromDashpotIsThePaperMeanPairValue) {
 }
 
 TEST(Box2DReport, ThresholdRulesAndFallbacks) {
-  auto threshold = [](json spec) { return describe_box2d(parse_scene(spec))["restitution_threshold"]; };
+  auto threshold = [](json spec) {
+    Scene s = parse_scene(spec);
+    s.allow_unstable = true;  // a threshold below the bound is refused otherwise (Box2DThresholdGuard)
+    return describe_box2d(s)["restitution_threshold"];
+  };
   json spec = one_disc(5 * kD, 5 * kD, 0, 0, 1.0, 0.5, {"floor"});
   json t = threshold(spec);  // e = 1: no finite bound, 2 g dt
   EXPECT_TRUE(t["micro_bounce_bound_m_s"].is_null());

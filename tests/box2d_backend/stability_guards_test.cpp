@@ -1,5 +1,6 @@
-// The Box2D guards the stability map asked for (docs/stability.md): a step above 25 us is refused
-// naming the field and the allowed range, unless the scene allows unstable steps; a contact
+// The Box2D guards the stability map asked for (docs/stability.md): a step above 25 us, or a
+// restitution threshold below the micro-bounce bound, is refused naming the field and the allowed
+// range, unless the scene allows unstable settings; a contact
 // penetration beyond box2d.max_overlap_fraction stops the run as a numerical failure.
 
 #include <gtest/gtest.h>
@@ -39,6 +40,28 @@ TEST(Box2DStepGuard, RefusesAStepAbove25MicrosecondsNamingStepsPerCycle) {
 TEST(Box2DStepGuard, TheDefaultStepIsAccepted) {
   Scene s = parse_scene(small_bed());
   EXPECT_NO_THROW(box2d::plan_box2d(s));
+}
+
+TEST(Box2DThresholdGuard, AThresholdBelowTheMicroBounceBoundIsRefusedNamingTheBound) {
+  nlohmann::json spec = small_bed();
+  for (const char* pair : {"particle_particle", "particle_wall"}) {
+    spec["materials"][pair].erase("nu_n");
+    spec["materials"][pair]["restitution"] = 0.98;
+  }
+  spec["box2d"] = {{"restitution_threshold", 0.0}};
+  Scene s = parse_scene(spec);
+  try {
+    box2d::plan_box2d(s);
+    FAIL() << "not refused";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.path(), "/box2d/restitution_threshold");
+    // g dt / (1 - e) at 2000 steps per cycle, 20 Hz: 9.81 * 2.5e-5 / 0.02 = 0.0123 m/s
+    EXPECT_NE(std::string(e.what()).find("allowed: restitution_threshold >= 0.0122"), std::string::npos) << e.what();
+  }
+  s.allow_unstable = true;
+  EXPECT_NO_THROW(box2d::plan_box2d(s));
+  spec["box2d"] = {{"restitution_threshold", 0.02}};  // above the bound: accepted
+  EXPECT_NO_THROW(box2d::plan_box2d(parse_scene(spec)));
 }
 
 TEST(Box2DOverlapGuard, APenetrationAboveTheLimitStopsTheRun) {
