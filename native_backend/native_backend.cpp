@@ -16,6 +16,7 @@
 #include "native_backend/neighbour_list.h"
 #include "native_backend/particle_arrays.h"
 #include "native_backend/runtime_guard.h"
+#include "native_backend/spatial_order.h"
 #include "native_backend/wall_candidates.h"
 #include "scene/container_motion.h"
 #include "scene/packing.h"
@@ -50,6 +51,7 @@ class NativeBackend final : public Backend {
 
  private:
   void compute_forces();
+  void sort_spatially();
   template <NormalRole N, TangentialRole T>
   void dispatch_clamp_record();
   template <NormalRole N, TangentialRole T, bool Clamp, bool Record>
@@ -74,6 +76,9 @@ class NativeBackend final : public Backend {
   std::vector<WallLoads> thread_loads_;
   std::vector<TouchingPairs> touching_;        ///< per-thread scratch of the pair pass
   std::vector<std::size_t> row_split_;
+  std::vector<std::int32_t> id_;               ///< spawn id of each slot (the arrays are re-sorted)
+  long sorts_ = 0;
+  double r_max_ = 0;                           ///< largest radius (m): the sort's cell is 2 r_max + skin
   double t_ = 0;
   long steps_ = 0;
   long contacts_ = 0;
@@ -103,6 +108,8 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   auto init = initial_particles(s);
   const std::size_t n = init.size();
   p_.resize(n);
+  id_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) id_[i] = static_cast<std::int32_t>(i);
   const double inertia_factor = s.particles.inertia == Inertia::Disc ? 0.125 : 0.1;
   double ke0 = 0, mass = 0, top = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -113,6 +120,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
     ke0 += 0.5 * m * (q.vx * q.vx + q.vy * q.vy) + 0.5 * inertia_factor * m * q.d * q.d * q.omega * q.omega;
     mass += m;
     top = std::max(top, q.y + 0.5 * q.d);
+    r_max_ = std::max(r_max_, 0.5 * q.d);
   }
   if (history)
     for (auto& v : wc_.xi) v.assign(n, 0.0);
@@ -131,6 +139,10 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
     thread_loads_.assign(static_cast<std::size_t>(threads_), WallLoads{});
   }
   if (!nl_.build(p_.x, p_.y, p_.r)) throw SpecError("/particles", "non-finite initial particle position");
+  if (s.native.sort_interval > 0) {
+    sort_spatially();
+    nl_.build(p_.x, p_.y, p_.r);
+  }
   compute_forces();  // forces at t = 0 for the first half kick
 }
 
@@ -269,6 +281,12 @@ void NativeBackend::step() {
     }
   }
   t_ = static_cast<double>(++steps_) * dt;  // from the step count: no accumulated round-off
+  // Every sort_interval rebuilds, re-sort the arrays by space first (the list is renamed, then
+  // rebuilt). Only from finite positions: a blown-up state is the build's to report.
+  if (moved && scene_.native.sort_interval > 0 && nl_.rebuilds() % scene_.native.sort_interval == 0 &&
+      std::all_of(p_.x.begin(), p_.x.end(), [](double v) { return std::isfinite(v); }) &&
+      std::all_of(p_.y.begin(), p_.y.end(), [](double v) { return std::isfinite(v); }))
+    sort_spatially();
   if (moved && !nl_.build(p_.x, p_.y, p_.r)) {
     // Between two guard checks the state blew up to non-finite positions: stop now, before a
     // force pass runs on a list that no longer describes the particles.
@@ -292,19 +310,40 @@ void NativeBackend::step() {
     }
   }
   if (steps_ % scene_.native.guard_interval == 0) {
-    if (auto f = check_guards(p_, nl_, g_, limits_, steps_)) failure_ = f;
+    if (auto f = check_guards(p_, nl_, g_, limits_, steps_, id_)) failure_ = f;
   }
 }
 
+void NativeBackend::sort_spatially() {
+  const std::vector<std::int32_t> order = spatial_order(p_.x, p_.y, nl_.skin() + 2 * r_max_);
+  const std::vector<std::int32_t> where = inverse_order(order);
+  std::vector<double> scratch;
+  for (auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.w, &p_.fx, &p_.fy, &p_.tq, &p_.r, &p_.inv_m, &p_.inv_I, &p_.m})
+    apply_order(*v, order, scratch);
+  for (auto& v : wc_.xi) apply_order(v, order, scratch);
+  std::vector<std::uint8_t> scratch8;
+  apply_order(wc_.touching, order, scratch8);
+  std::vector<std::int32_t> scratch32;
+  apply_order(id_, order, scratch32);
+  nl_.renumber(where);
+  wall_candidates_.renumber(where);
+  ++sorts_;
+}
+
 void NativeBackend::read_state(ParticleState& out) const {
-  out.x = p_.x, out.y = p_.y, out.vx = p_.vx, out.vy = p_.vy, out.omega = p_.w, out.m = p_.m;
-  out.d.resize(p_.size());
-  for (std::size_t i = 0; i < p_.size(); ++i) out.d[i] = 2 * p_.r[i];
+  // In spawn order, whatever the slots' order.
+  const std::size_t n = p_.size();
+  for (auto* v : {&out.x, &out.y, &out.vx, &out.vy, &out.omega, &out.m, &out.d}) v->resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(id_[k]);
+    out.x[i] = p_.x[k], out.y[i] = p_.y[k], out.vx[i] = p_.vx[k], out.vy[i] = p_.vy[k];
+    out.omega[i] = p_.w[k], out.m[i] = p_.m[k], out.d[i] = 2 * p_.r[k];
+  }
 }
 
 nlohmann::json NativeBackend::active() const {
   const bool history = !nl_.history().empty() || !wc_.xi[0].empty();
-  std::size_t bytes = nl_.bytes() + wall_candidates_.bytes() + p_.size() * (12 * sizeof(double) + 1);
+  std::size_t bytes = nl_.bytes() + wall_candidates_.bytes() + p_.size() * (12 * sizeof(double) + 1 + sizeof(std::int32_t));
   for (const auto& v : wc_.xi) bytes += v.capacity() * sizeof(double);
   for (const auto& t : touching_) bytes += t.entry.capacity() * (3 * sizeof(std::int32_t) + 5 * sizeof(double));
   for (const auto& sp : spills_) bytes += sp.j.capacity() * (sizeof(std::int32_t) + 3 * sizeof(double));
@@ -317,6 +356,8 @@ nlohmann::json NativeBackend::active() const {
           {"rotation", rotation_},
           {"wall_load_recording", record_},
           {"integrator", "velocity Verlet (kick-drift-kick), dashpot and slip at the half-step velocity"},
+          {"spatial_sort", {{"every_rebuilds", scene_.native.sort_interval}, {"sorts", sorts_},
+                            {"order", "grid cells column by column, bottom to top; observers see spawn order"}}},
           {"neighbour_search", {{"method", "cell grid + half Verlet list (CSR)"},
                                 {"skin_m", nl_.skin()},
                                 {"rebuild_rule", "max displacement > skin/2"},

@@ -104,6 +104,34 @@ bool NeighbourList::build(const std::vector<double>& x, const std::vector<double
   return true;
 }
 
+void NeighbourList::renumber(const std::vector<std::int32_t>& where) {
+  const std::size_t n = start_.empty() ? 0 : start_.size() - 1, m = j_.size();
+  struct Entry {
+    std::int32_t i, j;
+    double xi, rs2;
+  };
+  std::vector<Entry> e(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::int32_t a = where[static_cast<std::size_t>(i_[k])], b = where[static_cast<std::size_t>(j_[k])];
+    e[k] = {std::min(a, b), std::max(a, b), keep_history_ ? xi_[k] : 0.0, rs2_[k]};
+  }
+  std::sort(e.begin(), e.end(), [](const Entry& p, const Entry& q) { return p.i != q.i ? p.i < q.i : p.j < q.j; });
+  std::fill(start_.begin(), start_.end(), 0);
+  for (std::size_t k = 0; k < m; ++k) {
+    i_[k] = e[k].i, j_[k] = e[k].j, rs2_[k] = e[k].rs2;
+    if (keep_history_) xi_[k] = e[k].xi;
+    ++start_[static_cast<std::size_t>(e[k].i) + 1];
+  }
+  for (std::size_t r = 0; r < n; ++r) start_[r + 1] += start_[r];
+  auto permute = [&](std::vector<double>& v) {
+    if (v.size() != where.size()) return;
+    std::vector<double> out(v.size());
+    for (std::size_t s = 0; s < v.size(); ++s) out[static_cast<std::size_t>(where[s])] = v[s];
+    v.swap(out);
+  };
+  permute(x_ref_), permute(y_ref_);
+}
+
 std::size_t NeighbourList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return cap(start_) + cap(j_) + cap(i_) + cap(xi_) + cap(rs2_) + cap(x_ref_) + cap(y_ref_) + cap(cell_start_) + cap(cell_items_) +

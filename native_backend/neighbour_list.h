@@ -18,6 +18,11 @@ class NeighbourList {
   /// false, leaving the list as it was, when a position is not finite (a blown-up state must end
   /// the run as a numerical failure, not size a grid from infinities).
   bool build(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r);
+  /// Renames the particles after the arrays were re-sorted (where[old] = new), keeping every
+  /// listed pair and its history; the next build() merges against the renamed rows. A pair's
+  /// spring elongation is unchanged when its partners swap roles (the slip along t = z x n is the
+  /// same seen from either side).
+  void renumber(const std::vector<std::int32_t>& where);
   /// True when some particle moved more than skin/2 since the last build.
   bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const;
 

@@ -1,6 +1,7 @@
 #pragma once
 // Hot particle state of the native backend: structure of arrays, double precision, SI.
-// Index = spawn order (never re-sorted, so observers and both backends agree on particle ids).
+// Index = slot: spawn order at the start, re-sorted by space every native.sort_interval list
+// rebuilds (spatial_order.h); the backend maps slots back to spawn ids for observers.
 
 #include <vector>
 

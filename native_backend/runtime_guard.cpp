@@ -15,10 +15,11 @@ double kinetic_energy(const ParticleArrays& p) {
 }
 
 std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
-                                             const GuardLimits& lim, long step) {
+                                             const GuardLimits& lim, long step, const std::vector<std::int32_t>& id) {
   auto fail = [&](std::string kind, int i, double value, std::string msg) {
     NumericalFailure f;
-    f.kind = std::move(kind), f.step = step, f.particle = i, f.value = value, f.message = std::move(msg);
+    f.kind = std::move(kind), f.step = step, f.particle = i < 0 ? i : id[static_cast<std::size_t>(i)], f.value = value,
+    f.message = std::move(msg);
     return f;
   };
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -35,7 +36,7 @@ std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const Neig
     const bool below = g.floor && p.y[i] < g.y_floor - r;
     if (out_left || out_right || below) {
       std::ostringstream m;
-      m << "particle " << i << " left the container (x = " << p.x[i] << " m, height above the floor " << p.y[i] - g.y_floor
+      m << "particle " << id[i] << " left the container (x = " << p.x[i] << " m, height above the floor " << p.y[i] - g.y_floor
         << " m, walls " << g.top - g.y_floor << " m tall)"
         << (below ? ": through the floor (time step too large?)" : ": over a side wall; raise container.wall_height");
       return fail("escape", static_cast<int>(i), out_left ? p.x[i] : out_right ? p.x[i] - g.width : p.y[i] - g.y_floor, m.str());

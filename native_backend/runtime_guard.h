@@ -2,7 +2,9 @@
 // Runtime stability guard of the native backend: NaN/Inf, excessive overlap, kinetic-energy
 // blow-up. Checked every guard_interval steps (a full scan costs about one force pass).
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "backend/backend.h"
 #include "native_backend/force_pass.h"
@@ -18,8 +20,10 @@ struct GuardLimits {
   double dt = 0;                      ///< s, for the per-step travel limit
 };
 
+/// `id`: the spawn id of each slot (the arrays may be spatially re-sorted), for the failure's
+/// particle and message.
 std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
-                                             const GuardLimits& lim, long step);
+                                             const GuardLimits& lim, long step, const std::vector<std::int32_t>& id);
 
 double kinetic_energy(const ParticleArrays& p);
 

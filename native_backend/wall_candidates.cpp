@@ -1,5 +1,6 @@
 #include "native_backend/wall_candidates.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace shaker::native {
@@ -39,6 +40,13 @@ void WallCandidates::select(const ParticleArrays& p, const NeighbourList& nl, co
   }
   y_floor_ref_ = g.y_floor;
   list_build_ = nl.rebuilds();
+}
+
+void WallCandidates::renumber(const std::vector<std::int32_t>& where) {
+  for (auto& i : index_) i = where[static_cast<std::size_t>(i)];
+  std::sort(index_.begin(), index_.end());
+  listed_.assign(where.size(), 0);
+  for (std::int32_t i : index_) listed_[static_cast<std::size_t>(i)] = 1;
 }
 
 }  // namespace shaker::native

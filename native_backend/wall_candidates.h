@@ -24,6 +24,10 @@ class WallCandidates {
   /// Re-selects; particles that leave the list get their wall springs and contact flags cleared.
   void select(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g, WallContacts& wc);
 
+  /// Renames the particles after the arrays were re-sorted (where[old] = new); the index stays
+  /// ascending.
+  void renumber(const std::vector<std::int32_t>& where);
+
   const std::vector<std::int32_t>& index() const { return index_; }
   std::size_t bytes() const {
     return (index_.capacity() + previous_.capacity()) * sizeof(std::int32_t) + listed_.capacity();

@@ -104,6 +104,7 @@ struct NativeSettings {
   double max_overlap_fraction = 0.1;  ///< runtime guard: overlap / min(d) above this stops the run
   double ke_blowup_factor = 100;  ///< runtime guard: KE above this times the energy scale stops the run
   int guard_interval = 64;        ///< steps between runtime guard checks
+  int sort_interval = 16;         ///< neighbour-list rebuilds between spatial re-sorts of the arrays (0: never)
 };
 
 /// Settings only the Box2D backend has.

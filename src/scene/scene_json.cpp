@@ -261,6 +261,7 @@ void parse_native(JsonObject o, Scene& s) {
   n.max_overlap_fraction = o.number("max_overlap_fraction", Range::open_closed(0, 1), n.max_overlap_fraction);
   n.ke_blowup_factor = o.number("ke_blowup_factor", kPos, n.ke_blowup_factor);
   n.guard_interval = static_cast<int>(o.integer("guard_interval", Range::closed(1, 1e6), n.guard_interval));
+  n.sort_interval = static_cast<int>(o.integer("sort_interval", Range::closed(0, 1e6), n.sort_interval));
   o.finish();
 }
 

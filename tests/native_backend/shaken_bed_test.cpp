@@ -56,9 +56,11 @@ TEST(NativeNeighbourList, ProductionSkinGivesBitwiseTheAllPairsTrajectoryOnAShak
   // With skin 100 d every pair of this small bed is listed and the list is never rebuilt: the
   // brute-force reference. Forces sum in the same (i, sorted j) order, so any contact the
   // production list missed, or any history it lost across a rebuild, changes the bits.
+  // No spatial re-sort in either: it reorders the additions (spatial_order_test checks it).
   auto spec = small_bed(150, 15);
+  spec["native"] = {{"sort_interval", 0}};
   Scene prod = parse_scene(spec);
-  spec["native"] = {{"skin_over_d", 10.0}};
+  spec["native"] = {{"skin_over_d", 10.0}, {"sort_interval", 0}};
   Scene brute = parse_scene(spec);
   auto a = create_native_backend(prod, 1), b = create_native_backend(brute, 1);
   auto run = [](Backend& be) {
