@@ -318,8 +318,7 @@ void NativeBackend::sort_spatially() {
   const std::vector<std::int32_t> order = spatial_order(p_.x, p_.y, nl_.skin() + 2 * r_max_);
   const std::vector<std::int32_t> where = inverse_order(order);
   std::vector<double> scratch;
-  for (auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.w, &p_.fx, &p_.fy, &p_.tq, &p_.r, &p_.inv_m, &p_.inv_I, &p_.m})
-    apply_order(*v, order, scratch);
+  for (auto* v : p_.all()) apply_order(*v, order, scratch);
   for (auto& v : wc_.xi) apply_order(v, order, scratch);
   std::vector<std::uint8_t> scratch8;
   apply_order(wc_.touching, order, scratch8);

@@ -3,6 +3,7 @@
 // Index = slot: spawn order at the start, re-sorted by space every native.sort_interval list
 // rebuilds (spatial_order.h); the backend maps slots back to spawn ids for observers.
 
+#include <array>
 #include <vector>
 
 namespace shaker::native {
@@ -13,8 +14,10 @@ struct ParticleArrays {
   std::vector<double> r, inv_m, inv_I;   ///< radius (m), 1/mass, 1/moment of inertia
   std::vector<double> m;                 ///< mass (kg), for reporting
   std::size_t size() const { return x.size(); }
+  /// Every per-particle array: what a resize or a re-sort must touch.
+  std::array<std::vector<double>*, 12> all() { return {&x, &y, &vx, &vy, &w, &fx, &fy, &tq, &r, &inv_m, &inv_I, &m}; }
   void resize(std::size_t n) {
-    for (auto* v : {&x, &y, &vx, &vy, &w, &fx, &fy, &tq, &r, &inv_m, &inv_I, &m}) v->assign(n, 0.0);
+    for (auto* v : all()) v->assign(n, 0.0);
   }
 };
 
