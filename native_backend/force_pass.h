@@ -97,8 +97,21 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
     auto gather = [](__m256i idx, const double* base) {
       return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, idx, base, 8);
     };
-    const __m512d dx = _mm512_sub_pd(gather(vi, x), gather(vj, x));
-    const __m512d dy = _mm512_sub_pd(gather(vi, y), gather(vj, y));
+    // The owners of a list's consecutive entries are consecutive rows (2-3 entries a row): when
+    // eight entries span fewer than eight rows, one masked load and an in-register permute
+    // replace the owner-side gathers (same values, so the same bits).
+    __m512d xi_, yi_;
+    const std::int32_t base = owner[k], span = owner[k + 7] - base;
+    if (span < 8) {
+      const __mmask8 rows = static_cast<__mmask8>((2u << span) - 1);
+      const __m512i lanes = _mm512_maskz_cvtepi32_epi64(0xFF, _mm256_sub_epi32(vi, _mm256_set1_epi32(base)));
+      xi_ = _mm512_maskz_permutexvar_pd(0xFF, lanes, _mm512_maskz_loadu_pd(rows, x + base));
+      yi_ = _mm512_maskz_permutexvar_pd(0xFF, lanes, _mm512_maskz_loadu_pd(rows, y + base));
+    } else {
+      xi_ = gather(vi, x), yi_ = gather(vi, y);
+    }
+    const __m512d dx = _mm512_sub_pd(xi_, gather(vj, x));
+    const __m512d dy = _mm512_sub_pd(yi_, gather(vj, y));
     const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
     const __mmask8 touch = _mm512_cmp_pd_mask(d2, _mm512_loadu_pd(rs2 + k), _CMP_LT_OQ);
     // Compress in a register and store all eight lanes (the scratch has 8 spare slots; lanes past
@@ -121,6 +134,45 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
     if constexpr (kHistory) xi[k] *= static_cast<double>(touch);
   }
   return hits;
+}
+
+/// Pass (3) of pair_forces: the forces of the `hits` touching pairs added in row order, the new
+/// spring elongations stored. A row's own forces are summed apart and added once, after its last
+/// touching pair (hit_i[hits] is the sentinel -1). With kSpill, partners j >= own_end go to
+/// `spill`; without, that branch is not compiled (the one-thread pass keeps its pointers in
+/// registers).
+template <bool kHistory, bool kTorque, bool kSpill>
+inline void accumulate_pairs(const TouchingPairs& tp, std::size_t hits, std::int32_t own_end, double* __restrict xi,
+                             double* __restrict fx, double* __restrict fy, double* __restrict tq, Spill* spill) {
+  const std::int32_t* __restrict hit = tp.entry.data();
+  const std::int32_t* __restrict hit_i = tp.i.data();
+  const std::int32_t* __restrict hit_j = tp.j.data();
+  const double* __restrict cfx = tp.fx.data();
+  const double* __restrict cfy = tp.fy.data();
+  const double* __restrict ti = tp.tq_i.data();
+  const double* __restrict tj = tp.tq_j.data();
+  const double* __restrict xin = tp.xi.data();
+  double fxi = 0, fyi = 0, tqi = 0;
+  for (std::size_t h = 0; h < hits; ++h) {
+    const std::int32_t i = hit_i[h], j = hit_j[h];
+    if constexpr (kHistory) xi[hit[h]] = xin[h];
+    fxi += cfx[h], fyi += cfy[h];
+    if (!kSpill || j < own_end) {
+      fx[j] -= cfx[h], fy[j] -= cfy[h];
+      if constexpr (kTorque) tq[j] -= tj[h];
+    } else {
+      const std::size_t u = spill->size++;
+      spill->j[u] = j, spill->fx[u] = -cfx[h], spill->fy[u] = -cfy[h], spill->tq[u] = kTorque ? -tj[h] : 0.0;
+    }
+    if constexpr (kTorque) tqi -= ti[h];
+    const bool last = hit_i[h + 1] != i;
+    fx[i] += last ? fxi : 0.0, fy[i] += last ? fyi : 0.0;  // + 0.0 is exact
+    fxi = last ? 0.0 : fxi, fyi = last ? 0.0 : fyi;
+    if constexpr (kTorque) {
+      tq[i] += last ? tqi : 0.0;
+      tqi = last ? 0.0 : tqi;
+    }
+  }
 }
 
 /// Pair forces of rows [i0, i1) of the half list, accumulated into `out` (for both partners).
@@ -188,29 +240,11 @@ long pair_forces(const ParticleArrays& p, NeighbourList& nl, const PairLaw& pp, 
     cfx[h] = fn * nx - ft * ny, cfy[h] = fn * ny + ft * nx;
   }
 
-  // A row's own forces are summed apart and added once, after its last touching pair.
-  if (spill) spill->reserve(hits), spill->size = 0;
-  const std::int32_t own_end = spill ? static_cast<std::int32_t>(i1) : INT32_MAX;
-  double fxi = 0, fyi = 0, tqi = 0;
-  for (std::size_t h = 0; h < hits; ++h) {
-    const std::int32_t k = hit[h], i = hit_i[h], j = hit_j[h];
-    if constexpr (kHistory) xi[k] = xin[h];
-    fxi += cfx[h], fyi += cfy[h];
-    if (j < own_end) {
-      fx[j] -= cfx[h], fy[j] -= cfy[h];
-      if constexpr (kTorque) tq[j] -= tj[h];
-    } else {
-      const std::size_t u = spill->size++;
-      spill->j[u] = j, spill->fx[u] = -cfx[h], spill->fy[u] = -cfy[h], spill->tq[u] = kTorque ? -tj[h] : 0.0;
-    }
-    if constexpr (kTorque) tqi -= ti[h];
-    const bool last = hit_i[h + 1] != i;
-    fx[i] += last ? fxi : 0.0, fy[i] += last ? fyi : 0.0;  // + 0.0 is exact
-    fxi = last ? 0.0 : fxi, fyi = last ? 0.0 : fyi;
-    if constexpr (kTorque) {
-      tq[i] += last ? tqi : 0.0;
-      tqi = last ? 0.0 : tqi;
-    }
+  if (spill) {
+    spill->reserve(hits), spill->size = 0;
+    accumulate_pairs<kHistory, kTorque, true>(touching_pairs, hits, static_cast<std::int32_t>(i1), xi, fx, fy, tq, spill);
+  } else {
+    accumulate_pairs<kHistory, kTorque, false>(touching_pairs, hits, INT32_MAX, xi, fx, fy, tq, nullptr);
   }
   return static_cast<long>(hits);
 }

@@ -6,13 +6,20 @@
 
 namespace shaker::native {
 
-/// v += (h/m) F; x += dt v. Returns true when some particle has moved more than sqrt(limit2) from
-/// its position at the last neighbour-list build.
+/// v += (h/m) F; x += dt v. With kPendingKick, the previous step's second half kick (deferred,
+/// see NativeBackend::step) is applied first: the same two additions in the same order as two
+/// separate passes, so the same bits. Returns true when some particle has moved more than
+/// sqrt(limit2) from its position at the last neighbour-list build.
+template <bool kPendingKick>
 inline bool kick_drift(std::size_t i0, std::size_t i1, double h, double dt, double* __restrict x,
                        double* __restrict y, double* __restrict vx, double* __restrict vy,
                        const double* __restrict fx, const double* __restrict fy, const double* __restrict im,
                        const double* __restrict xr, const double* __restrict yr, double limit2) {
   for (std::size_t i = i0; i < i1; ++i) {
+    if constexpr (kPendingKick) {
+      vx[i] += h * fx[i] * im[i];
+      vy[i] += h * fy[i] * im[i];
+    }
     vx[i] += h * fx[i] * im[i];
     vy[i] += h * fy[i] * im[i];
     x[i] += dt * vx[i];
@@ -35,10 +42,14 @@ inline void kick(std::size_t i0, std::size_t i1, double h, double* __restrict vx
   }
 }
 
-/// omega += (h/I) torque.
+/// omega += (h/I) torque, twice with kPendingKick (the deferred half kick first).
+template <bool kPendingKick>
 inline void kick_rotation(std::size_t i0, std::size_t i1, double h, double* __restrict w,
                           const double* __restrict tq, const double* __restrict iI) {
-  for (std::size_t i = i0; i < i1; ++i) w[i] += h * tq[i] * iI[i];
+  for (std::size_t i = i0; i < i1; ++i) {
+    if constexpr (kPendingKick) w[i] += h * tq[i] * iI[i];
+    w[i] += h * tq[i] * iI[i];
+  }
 }
 
 }  // namespace shaker::native

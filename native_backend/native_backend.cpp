@@ -52,6 +52,7 @@ class NativeBackend final : public Backend {
  private:
   void compute_forces();
   void sort_spatially();
+  void apply_pending_kick();
   template <NormalRole N, TangentialRole T>
   void dispatch_clamp_record();
   template <NormalRole N, TangentialRole T, bool Clamp, bool Record>
@@ -71,6 +72,7 @@ class NativeBackend final : public Backend {
   TangentialRole tangential_;   ///< effective role (None when no friction anywhere)
   bool rotation_ = true;        ///< false when nothing can apply a torque
   bool record_ = false;
+  bool kick_pending_ = false;   ///< the last step's second half kick is still to be applied (see step)
   int threads_ = 1;
   std::vector<Spill> spills_;                  ///< per-thread pairs aimed at later blocks (threads > 1)
   std::vector<WallLoads> thread_loads_;
@@ -268,17 +270,25 @@ void NativeBackend::step() {
   const double* yr = nl_.y_ref();
   const double lim2 = nl_.rebuild_threshold2();
   const int nt = threads_;
+  const bool pending = kick_pending_;
+  kick_pending_ = false;
+  auto first_half = [&](std::size_t i0, std::size_t i1) {
+    bool m;
+    if (pending) {
+      m = kick_drift<true>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2);
+      if (rotation_) kick_rotation<true>(i0, i1, h, w, tq, iI);
+    } else {
+      m = kick_drift<false>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2);
+      if (rotation_) kick_rotation<false>(i0, i1, h, w, tq, iI);
+    }
+    return m;
+  };
   bool moved = false;
   if (nt == 1) {  // no OpenMP runtime call at all on one thread
-    moved = kick_drift(0, n, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2);
-    if (rotation_) kick_rotation(0, n, h, w, tq, iI);
+    moved = first_half(0, n);
   } else {
 #pragma omp parallel for schedule(static) num_threads(nt) reduction(|| : moved)
-    for (int t = 0; t < nt; ++t) {
-      std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
-      moved = kick_drift(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2) || moved;
-      if (rotation_) kick_rotation(i0, i1, h, w, tq, iI);
-    }
+    for (int t = 0; t < nt; ++t) moved = first_half(n * t / nt, n * (t + 1) / nt) || moved;
   }
   t_ = static_cast<double>(++steps_) * dt;  // from the step count: no accumulated round-off
   // Every sort_interval rebuilds, re-sort the arrays by space first (the list is renamed, then
@@ -297,21 +307,32 @@ void NativeBackend::step() {
     return;
   }
   compute_forces();
-  // Second half kick with the new forces.
-  if (nt == 1) {
-    kick(0, n, h, vx, vy, fx, fy, im);
-    if (rotation_) kick_rotation(0, n, h, w, tq, iI);
-  } else {
-#pragma omp parallel for schedule(static) num_threads(nt)
-    for (int t = 0; t < nt; ++t) {
-      std::size_t i0 = n * t / nt, i1 = n * (t + 1) / nt;
-      kick(i0, i1, h, vx, vy, fx, fy, im);
-      if (rotation_) kick_rotation(i0, i1, h, w, tq, iI);
-    }
-  }
+  // The second half kick with the new forces is deferred to the next step's first pass over the
+  // particles (one sweep of the velocities a step instead of two). Whatever reads velocities
+  // between steps gets them as if kicked: read_state adds the kick on the fly, and a guard step
+  // kicks now.
+  kick_pending_ = true;
   if (steps_ % scene_.native.guard_interval == 0) {
+    apply_pending_kick();
     if (auto f = check_guards(p_, nl_, g_, limits_, steps_, id_)) failure_ = f;
   }
+}
+
+void NativeBackend::apply_pending_kick() {
+  if (!kick_pending_) return;
+  kick_pending_ = false;
+  const std::size_t n = p_.size();
+  const double h = 0.5 * plan_.dt;
+  double* vx = p_.vx.data();
+  double* vy = p_.vy.data();
+  double* w = p_.w.data();
+  const double* fx = p_.fx.data();
+  const double* fy = p_.fy.data();
+  const double* tq = p_.tq.data();
+  const double* im = p_.inv_m.data();
+  const double* iI = p_.inv_I.data();
+  kick(0, n, h, vx, vy, fx, fy, im);  // elementwise: the threads' split cannot change a bit
+  if (rotation_) kick_rotation<false>(0, n, h, w, tq, iI);
 }
 
 void NativeBackend::sort_spatially() {
@@ -332,11 +353,17 @@ void NativeBackend::sort_spatially() {
 void NativeBackend::read_state(ParticleState& out) const {
   // In spawn order, whatever the slots' order.
   const std::size_t n = p_.size();
+  const double h = 0.5 * plan_.dt;
   for (auto* v : {&out.x, &out.y, &out.vx, &out.vy, &out.omega, &out.m, &out.d}) v->resize(n);
   for (std::size_t k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(id_[k]);
     out.x[i] = p_.x[k], out.y[i] = p_.y[k], out.vx[i] = p_.vx[k], out.vy[i] = p_.vy[k];
     out.omega[i] = p_.w[k], out.m[i] = p_.m[k], out.d[i] = 2 * p_.r[k];
+    if (kick_pending_) {  // the deferred half kick, the same expression as kick()
+      out.vx[i] += h * p_.fx[k] * p_.inv_m[k];
+      out.vy[i] += h * p_.fy[k] * p_.inv_m[k];
+      if (rotation_) out.omega[i] += h * p_.tq[k] * p_.inv_I[k];
+    }
   }
 }
 
