@@ -287,8 +287,11 @@ void NativeBackend::step() {
   if (nt == 1) {  // no OpenMP runtime call at all on one thread
     moved = first_half(0, n);
   } else {
+    // The rows each thread owns in the force pass (elementwise, so any split gives the same bits;
+    // this one keeps a thread's particles in its own core's cache from pass to pass).
+    const std::vector<std::size_t>& rows = row_split_;
 #pragma omp parallel for schedule(static) num_threads(nt) reduction(|| : moved)
-    for (int t = 0; t < nt; ++t) moved = first_half(n * t / nt, n * (t + 1) / nt) || moved;
+    for (int t = 0; t < nt; ++t) moved = first_half(rows[t], rows[t + 1]) || moved;
   }
   t_ = static_cast<double>(++steps_) * dt;  // from the step count: no accumulated round-off
   // Every sort_interval rebuilds, re-sort the arrays by space first (the list is renamed, then

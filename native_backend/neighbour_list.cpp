@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace shaker::native {
 
 bool NeighbourList::needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const {
@@ -48,31 +52,76 @@ bool NeighbourList::build(const std::vector<double>& x, const std::vector<double
   }
   for (long c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_items_.resize(n);
+  cell_x_.resize(n), cell_y_.resize(n), cell_r_.resize(n);
   {
     std::vector<std::int32_t>& fill = new_start_;  // reuse as a cursor array
     fill.assign(cell_start_.begin(), cell_start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) cell_items_[static_cast<std::size_t>(fill[cell_of_[i]]++)] = static_cast<std::int32_t>(i);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(fill[cell_of_[i]]++);
+      cell_items_[k] = static_cast<std::int32_t>(i);
+      cell_x_[k] = x[i], cell_y_[k] = y[i], cell_r_[k] = r[i];  // in cell order: the scan reads them in sequence
+    }
   }
 
+  // Each row scans three spans of the cell order (the three cells of a grid row are adjacent in
+  // it), branch-free: every candidate is written and the count advances only for a listed one.
   new_start_.assign(n + 1, 0);
-  new_j_.clear();
+  std::size_t count = 0;
+  const std::int32_t* __restrict items = cell_items_.data();
+  const std::int32_t* __restrict cstart = cell_start_.data();
+  const double* __restrict cxs = cell_x_.data();
+  const double* __restrict cys = cell_y_.data();
+  const double* __restrict crs = cell_r_.data();
+  const double skin = skin_;
   for (std::size_t i = 0; i < n; ++i) {
-    new_start_[i] = static_cast<std::int32_t>(new_j_.size());
-    long c = cell_of_[i], cx = c % nx, cy = c / nx;
-    std::size_t row_begin = new_j_.size();
-    for (long oy = std::max(0L, cy - 1); oy <= std::min(ny - 1, cy + 1); ++oy)
-      for (long ox = std::max(0L, cx - 1); ox <= std::min(nx - 1, cx + 1); ++ox) {
-        long cc = oy * nx + ox;
-        for (std::int32_t k = cell_start_[cc]; k < cell_start_[cc + 1]; ++k) {
-          std::int32_t j = cell_items_[static_cast<std::size_t>(k)];
-          if (static_cast<std::size_t>(j) <= i) continue;
-          double dx = x[i] - x[j], dy = y[i] - y[j], cut = r[i] + r[j] + skin_;
-          if (dx * dx + dy * dy < cut * cut) new_j_.push_back(j);
-        }
+    new_start_[i] = static_cast<std::int32_t>(count);
+    const long c = cell_of_[i], cx = c % nx, cy = c / nx;
+    const long x0 = std::max(0L, cx - 1), x1 = std::min(nx - 1, cx + 1);
+    const long y0 = std::max(0L, cy - 1), y1 = std::min(ny - 1, cy + 1);
+    std::size_t candidates = 0;
+    for (long oy = y0; oy <= y1; ++oy)
+      candidates += static_cast<std::size_t>(cstart[oy * nx + x1 + 1] - cstart[oy * nx + x0]);
+    if (new_j_.size() < count + candidates + 8) new_j_.resize(2 * (count + candidates + 8));  // + 8: a vector store's lanes
+    std::int32_t* __restrict out = new_j_.data();
+    const double xi = x[i], yi = y[i], ri = r[i];
+    const auto self = static_cast<std::int32_t>(i);
+    for (long oy = y0; oy <= y1; ++oy) {
+      const std::int32_t k1 = cstart[oy * nx + x1 + 1];
+      std::int32_t k = cstart[oy * nx + x0];
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+      // Eight candidates per instruction (masked loads for the span's tail, a register compress
+      // of the listed ones); the same comparisons as the scalar loop, so the same list.
+      for (; k < k1; k += 8) {
+        const __mmask8 live = k1 - k >= 8 ? static_cast<__mmask8>(0xFF) : static_cast<__mmask8>((1u << (k1 - k)) - 1);
+        const __m512d dx = _mm512_sub_pd(_mm512_set1_pd(xi), _mm512_maskz_loadu_pd(live, cxs + k));
+        const __m512d dy = _mm512_sub_pd(_mm512_set1_pd(yi), _mm512_maskz_loadu_pd(live, cys + k));
+        const __m512d cut = _mm512_add_pd(_mm512_add_pd(_mm512_set1_pd(ri), _mm512_maskz_loadu_pd(live, crs + k)),
+                                          _mm512_set1_pd(skin));
+        const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
+        const __m256i j = _mm256_maskz_loadu_epi32(live, items + k);
+        const __mmask8 listed = _mm512_mask_cmp_pd_mask(live, d2, _mm512_mul_pd(cut, cut), _CMP_LT_OQ) &
+                                _mm256_mask_cmpgt_epi32_mask(live, j, _mm256_set1_epi32(self));
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + count), _mm256_maskz_compress_epi32(listed, j));
+        count += static_cast<std::size_t>(__builtin_popcount(listed));
       }
-    std::sort(new_j_.begin() + static_cast<long>(row_begin), new_j_.end());
+#endif
+      for (; k < k1; ++k) {
+        const double dx = xi - cxs[k], dy = yi - cys[k], cut = ri + crs[k] + skin;  // as (r_i + r_j) + skin
+        const std::int32_t j = items[k];
+        out[count] = j;
+        count += static_cast<std::size_t>((j > self) & (dx * dx + dy * dy < cut * cut));
+      }
+    }
+    // Rows are short (a few partners): insertion sort by partner.
+    for (std::size_t a = static_cast<std::size_t>(new_start_[i]) + 1; a < count; ++a) {
+      const std::int32_t v = out[a];
+      std::size_t b = a;
+      for (; b > static_cast<std::size_t>(new_start_[i]) && out[b - 1] > v; --b) out[b] = out[b - 1];
+      out[b] = v;
+    }
   }
-  new_start_[n] = static_cast<std::int32_t>(new_j_.size());
+  new_start_[n] = static_cast<std::int32_t>(count);
+  new_j_.resize(count);
 
   if (keep_history_) {
     // Merge the old rows into the new ones: both are sorted by partner within a row.
@@ -135,7 +184,7 @@ void NeighbourList::renumber(const std::vector<std::int32_t>& where) {
 std::size_t NeighbourList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return cap(start_) + cap(j_) + cap(i_) + cap(xi_) + cap(rs2_) + cap(x_ref_) + cap(y_ref_) + cap(cell_start_) + cap(cell_items_) +
-         cap(cell_of_) + cap(new_start_) + cap(new_j_) + cap(new_xi_);
+         cap(cell_of_) + cap(cell_x_) + cap(cell_y_) + cap(cell_r_) + cap(new_start_) + cap(new_j_) + cap(new_xi_);
 }
 
 }  // namespace shaker::native

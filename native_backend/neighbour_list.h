@@ -54,6 +54,7 @@ class NeighbourList {
   std::vector<double> x_ref_, y_ref_;
   // Scratch reused across builds (no allocation in steady state).
   std::vector<std::int32_t> cell_start_, cell_items_, cell_of_, new_start_, new_j_;
+  std::vector<double> cell_x_, cell_y_, cell_r_;  ///< positions and radii in cell order
   std::vector<double> new_xi_;
   long rebuilds_ = 0;
 };

@@ -1,6 +1,8 @@
 #include "native_backend/runtime_guard.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace shaker::native {
@@ -14,7 +16,10 @@ double kinetic_energy(const ParticleArrays& p) {
   return ke;
 }
 
-std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
+namespace {
+
+/// The checks one by one, in order, with the particle and the message of the first that fails.
+std::optional<NumericalFailure> find_failure(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
                                              const GuardLimits& lim, long step, const std::vector<std::int32_t>& id) {
   auto fail = [&](std::string kind, int i, double value, std::string msg) {
     NumericalFailure f;
@@ -57,10 +62,12 @@ std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const Neig
   int worst_i = -1;
   const auto& start = nl.row_start();
   const auto& partner = nl.partner();
+  const auto& rs2 = nl.touch_distance2();
   for (std::size_t i = 0; i + 1 < start.size(); ++i)
     for (std::int32_t k = start[i]; k < start[i + 1]; ++k) {
       std::int32_t j = partner[k];
       double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+      if (dx * dx + dy * dy >= rs2[k]) continue;  // not touching: no overlap, no square root
       double delta = p.r[i] + p.r[j] - std::sqrt(dx * dx + dy * dy);
       double frac = delta / (2 * std::min(p.r[i], p.r[j]));
       if (frac > worst) worst = frac, worst_i = static_cast<int>(i);
@@ -90,6 +97,55 @@ std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const Neig
       << " J (1/2 M (a omega)^2 + M g L + initial KE)";
     return fail("energy", -1, ke / lim.energy_scale, m.str());
   }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
+                                             const GuardLimits& lim, long step, const std::vector<std::int32_t>& id) {
+  // A screen of the same predicates as find_failure, in loops the compiler vectorises (no early
+  // exit, no message): a healthy state, the common case, costs a few sweeps. Anything flagged is
+  // handed to find_failure, which decides and describes it exactly as before.
+  const std::size_t n = p.size();
+  const double* __restrict x = p.x.data();
+  const double* __restrict y = p.y.data();
+  const double* __restrict vx = p.vx.data();
+  const double* __restrict vy = p.vy.data();
+  const double* __restrict w = p.w.data();
+  const double* __restrict r = p.r.data();
+  int flagged = 0;
+  double worst = 0;
+  const double big = std::numeric_limits<double>::max();
+#pragma omp simd reduction(| : flagged) reduction(max : worst)
+  for (std::size_t i = 0; i < n; ++i) {
+    // |v| <= max is false for NaN and infinities: std::isfinite, in a form that vectorises.
+    const bool finite = std::abs(x[i]) <= big && std::abs(y[i]) <= big && std::abs(vx[i]) <= big &&
+                        std::abs(vy[i]) <= big && std::abs(w[i]) <= big;
+    const bool out = (g.left && x[i] < -r[i]) || (g.right && x[i] > g.width + r[i]) || (g.floor && y[i] < g.y_floor - r[i]);
+    const bool fast = std::sqrt(vx[i] * vx[i] + vy[i] * vy[i]) * lim.dt > 0.25 * 2 * r[i];
+    flagged |= static_cast<int>(!finite || out || fast);
+    const double d = 2 * r[i];
+    const double floor_frac = g.floor ? (r[i] - (y[i] - g.y_floor)) / d : 0.0;
+    const bool side = y[i] <= g.top;
+    const double left_frac = g.left && side ? (r[i] - x[i]) / d : 0.0;
+    const double right_frac = g.right && side ? (r[i] - (g.width - x[i])) / d : 0.0;
+    worst = std::max(worst, std::max(floor_frac, std::max(left_frac, right_frac)));
+  }
+  if (flagged) return find_failure(p, nl, g, lim, step, id);
+  const std::int32_t* __restrict owner = nl.owner().data();
+  const std::int32_t* __restrict partner = nl.partner().data();
+  const std::size_t m = nl.pair_count();
+#pragma omp simd reduction(max : worst)
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::int32_t i = owner[k], j = partner[k];
+    const double dx = x[i] - x[j], dy = y[i] - y[j];
+    const double delta = r[i] + r[j] - std::sqrt(dx * dx + dy * dy);
+    worst = std::max(worst, delta / (2 * std::min(r[i], r[j])));
+  }
+  if (worst > lim.max_overlap_fraction) return find_failure(p, nl, g, lim, step, id);
+  if (lim.energy_scale > 0 && kinetic_energy(p) > lim.ke_factor * lim.energy_scale)
+    return find_failure(p, nl, g, lim, step, id);
   return std::nullopt;
 }
 
