@@ -50,13 +50,20 @@ class NativeBackend final : public Backend {
   long neighbour_rebuilds() const override { return nl_.rebuilds(); }
 
  private:
+  /// One thread's share of the force pass (all of it on one thread); chosen once per step for
+  /// the resolved roles, never per contact.
+  using ForceBlock = void (NativeBackend::*)(int thread);
   void compute_forces();
+  void prepare_forces();
+  void gather_thread_results();
+  bool rebuild_list();
   void sort_spatially();
   void apply_pending_kick();
+  ForceBlock pick_force_block() const;
   template <NormalRole N, TangentialRole T>
-  void dispatch_clamp_record();
+  ForceBlock pick_clamp_record() const;
   template <NormalRole N, TangentialRole T, bool Clamp, bool Record>
-  void force_step();
+  void force_block(int thread);
 
   Scene scene_;
   ResolvedContact law_;
@@ -76,6 +83,8 @@ class NativeBackend final : public Backend {
   int threads_ = 1;
   std::vector<Spill> spills_;                  ///< per-thread pairs aimed at later blocks (threads > 1)
   std::vector<WallLoads> thread_loads_;
+  std::vector<long> thread_contacts_;
+  std::vector<std::uint8_t> thread_moved_;
   std::vector<TouchingPairs> touching_;        ///< per-thread scratch of the pair pass
   std::vector<std::size_t> row_split_;
   std::vector<std::int32_t> id_;               ///< spawn id of each slot (the arrays are re-sorted)
@@ -139,6 +148,8 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   if (threads_ > 1) {
     spills_.resize(static_cast<std::size_t>(threads_));
     thread_loads_.assign(static_cast<std::size_t>(threads_), WallLoads{});
+    thread_contacts_.assign(static_cast<std::size_t>(threads_), 0);
+    thread_moved_.assign(static_cast<std::size_t>(threads_), 0);
   }
   if (!nl_.build(p_.x, p_.y, p_.r)) throw SpecError("/particles", "non-finite initial particle position");
   if (s.native.sort_interval > 0) {
@@ -149,7 +160,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
 }
 
 template <NormalRole N, TangentialRole T, bool Clamp, bool Record>
-void NativeBackend::force_step() {
+void NativeBackend::force_block(int t) {
   const std::size_t n = p_.size();
   const double dt = plan_.dt, g = scene_.gravity;
   double* fx = p_.fx.data();
@@ -164,90 +175,129 @@ void NativeBackend::force_step() {
     return;
   }
 #ifdef SHAKER_HAVE_OPENMP
-  // Deterministic for a given thread count: thread t owns a fixed block of rows (balanced by list
-  // entries) and writes the forces of those particles only; a pair whose partner lies in a later
-  // block is spilled, and after one barrier each thread adds the spills aimed at its block, from
-  // the threads before it in thread order. No atomics, no per-thread copy of the force arrays.
+  // Runs inside a parallel region, on every thread. Deterministic for a given thread count:
+  // thread t owns a fixed block of rows (balanced by list entries, see prepare_forces) and writes
+  // the forces of those particles only; a pair whose partner lies in a later block is spilled,
+  // and after one barrier each thread adds the spills aimed at its block, from the threads before
+  // it in thread order. No atomics, no per-thread copy of the force arrays.
   const int nt = threads_;
-  const auto& start = nl_.row_start();
-  std::vector<std::size_t>& rows = row_split_;
-  rows.assign(static_cast<std::size_t>(nt) + 1, n);
-  rows[0] = 0;
-  for (int t = 1; t < nt; ++t) {
-    std::int32_t target = static_cast<std::int32_t>(static_cast<double>(start[n]) * t / nt);
-    rows[t] = static_cast<std::size_t>(std::lower_bound(start.begin(), start.end() - 1, target) - start.begin());
-  }
-  long pair_contacts[64] = {0}, wall_contacts[64] = {0};
-  WallLoads* local = thread_loads_.data();
+  const auto ut = static_cast<std::size_t>(t);
+  const std::size_t r0 = row_split_[ut], r1 = row_split_[ut + 1];
+  for (std::size_t i = r0; i < r1; ++i) fx[i] = 0, fy[i] = -g * m[i], tq[i] = 0;
+  Spill& spill = spills_[ut];
+  long contacts = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, r0, r1, {fx, fy, tq}, touching_[ut],
+                                           t + 1 < nt ? &spill : nullptr);
+  // Walls of this block's particles (candidates are in ascending order).
   const std::int32_t* cand = wall_candidates_.index().data();
   const std::size_t nc = wall_candidates_.index().size();
-#pragma omp parallel num_threads(nt)
-  {
-    const int t = omp_get_thread_num();
-    const std::size_t r0 = rows[t], r1 = rows[t + 1];
-    for (std::size_t i = r0; i < r1; ++i) fx[i] = 0, fy[i] = -g * m[i], tq[i] = 0;
-    Spill& spill = spills_[static_cast<std::size_t>(t)];
-    pair_contacts[t] = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, r0, r1, {fx, fy, tq},
-                                               touching_[static_cast<std::size_t>(t)], t + 1 < nt ? &spill : nullptr);
-    // Walls of this block's particles (candidates are in ascending order).
-    local[t].clear();
-    const std::size_t w0 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r0)) - cand);
-    const std::size_t w1 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r1)) - cand);
-    wall_contacts[t] = wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, cand, w0, w1, local[t]);
+  thread_loads_[ut].clear();
+  const std::size_t w0 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r0)) - cand);
+  const std::size_t w1 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r1)) - cand);
+  contacts += wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, cand, w0, w1, thread_loads_[ut]);
+  thread_contacts_[ut] = contacts;
 #pragma omp barrier
-    for (int u = 0; u < t; ++u) {
-      const Spill& sp = spills_[static_cast<std::size_t>(u)];
-      for (std::size_t e = 0; e < sp.size; ++e) {
-        const auto j = static_cast<std::size_t>(sp.j[e]);
-        if (j < r0 || j >= r1) continue;
-        fx[j] += sp.fx[e], fy[j] += sp.fy[e], tq[j] += sp.tq[e];
-      }
+  for (int u = 0; u < t; ++u) {
+    const Spill& sp = spills_[static_cast<std::size_t>(u)];
+    for (std::size_t e = 0; e < sp.size; ++e) {
+      const auto j = static_cast<std::size_t>(sp.j[e]);
+      if (j < r0 || j >= r1) continue;
+      fx[j] += sp.fx[e], fy[j] += sp.fy[e], tq[j] += sp.tq[e];
     }
-  }
-  contacts_ = 0;
-  for (int t = 0; t < nt; ++t) {
-    contacts_ += pair_contacts[t] + wall_contacts[t];
-    if constexpr (Record)
-      for (int w = 0; w < 3; ++w) {
-        loads_.wall[w].fx += local[t].wall[w].fx, loads_.wall[w].fy += local[t].wall[w].fy;
-        loads_.wall[w].contacts += local[t].wall[w].contacts, loads_.wall[w].onsets += local[t].wall[w].onsets;
-      }
   }
 #endif
 }
 
 template <NormalRole N, TangentialRole T>
-void NativeBackend::dispatch_clamp_record() {
-  if (law_.clamp) record_ ? force_step<N, T, true, true>() : force_step<N, T, true, false>();
-  else record_ ? force_step<N, T, false, true>() : force_step<N, T, false, false>();
+NativeBackend::ForceBlock NativeBackend::pick_clamp_record() const {
+  if (law_.clamp) return record_ ? &NativeBackend::force_block<N, T, true, true> : &NativeBackend::force_block<N, T, true, false>;
+  return record_ ? &NativeBackend::force_block<N, T, false, true> : &NativeBackend::force_block<N, T, false, false>;
 }
 
-void NativeBackend::compute_forces() {
+NativeBackend::ForceBlock NativeBackend::pick_force_block() const {
+  // The model is resolved once; this switch picks the instantiation, never per contact.
+  const bool hertz = law_.model.normal == NormalRole::Hertz;
+  switch (tangential_) {
+    case TangentialRole::SpringCoulomb:
+      return hertz ? pick_clamp_record<NormalRole::Hertz, TangentialRole::SpringCoulomb>()
+                   : pick_clamp_record<NormalRole::Linear, TangentialRole::SpringCoulomb>();
+    case TangentialRole::Mindlin:
+      return hertz ? pick_clamp_record<NormalRole::Hertz, TangentialRole::Mindlin>()
+                   : pick_clamp_record<NormalRole::Linear, TangentialRole::Mindlin>();
+    case TangentialRole::ViscousCoulomb:
+      return hertz ? pick_clamp_record<NormalRole::Hertz, TangentialRole::ViscousCoulomb>()
+                   : pick_clamp_record<NormalRole::Linear, TangentialRole::ViscousCoulomb>();
+    case TangentialRole::None:
+      break;
+  }
+  return hertz ? pick_clamp_record<NormalRole::Hertz, TangentialRole::None>()
+               : pick_clamp_record<NormalRole::Linear, TangentialRole::None>();
+}
+
+/// The serial part of a force pass: the container's geometry at t, the wall candidates, and (on
+/// several threads) each thread's block of rows, balanced by list entries.
+void NativeBackend::prepare_forces() {
   g_.y_floor = motion_.y(t_);
   g_.v_wall = motion_.v(t_);
   g_.top = g_.y_floor + scene_.container.wall_height;
   if (wall_candidates_.stale(nl_, g_)) wall_candidates_.select(p_, nl_, g_, wc_);
   loads_.clear();
-  // The model is resolved once; this switch picks the instantiation, never per contact.
-  const bool hertz = law_.model.normal == NormalRole::Hertz;
-  switch (tangential_) {
-    case TangentialRole::SpringCoulomb:
-      hertz ? dispatch_clamp_record<NormalRole::Hertz, TangentialRole::SpringCoulomb>()
-            : dispatch_clamp_record<NormalRole::Linear, TangentialRole::SpringCoulomb>();
-      break;
-    case TangentialRole::Mindlin:
-      hertz ? dispatch_clamp_record<NormalRole::Hertz, TangentialRole::Mindlin>()
-            : dispatch_clamp_record<NormalRole::Linear, TangentialRole::Mindlin>();
-      break;
-    case TangentialRole::ViscousCoulomb:
-      hertz ? dispatch_clamp_record<NormalRole::Hertz, TangentialRole::ViscousCoulomb>()
-            : dispatch_clamp_record<NormalRole::Linear, TangentialRole::ViscousCoulomb>();
-      break;
-    case TangentialRole::None:
-      hertz ? dispatch_clamp_record<NormalRole::Hertz, TangentialRole::None>()
-            : dispatch_clamp_record<NormalRole::Linear, TangentialRole::None>();
-      break;
+  if (threads_ == 1) return;
+  const std::size_t n = p_.size();
+  const auto& start = nl_.row_start();
+  std::vector<std::size_t>& rows = row_split_;
+  rows.assign(static_cast<std::size_t>(threads_) + 1, n);
+  rows[0] = 0;
+  for (int t = 1; t < threads_; ++t) {
+    std::int32_t target = static_cast<std::int32_t>(static_cast<double>(start[n]) * t / threads_);
+    rows[t] = static_cast<std::size_t>(std::lower_bound(start.begin(), start.end() - 1, target) - start.begin());
   }
+}
+
+/// The threads' contact counts and wall loads, summed in thread order.
+void NativeBackend::gather_thread_results() {
+  contacts_ = 0;
+  for (int t = 0; t < threads_; ++t) {
+    const auto ut = static_cast<std::size_t>(t);
+    contacts_ += thread_contacts_[ut];
+    if (record_)
+      for (int w = 0; w < 3; ++w) {
+        const WallLoad& l = thread_loads_[ut].wall[w];
+        loads_.wall[w].fx += l.fx, loads_.wall[w].fy += l.fy;
+        loads_.wall[w].contacts += l.contacts, loads_.wall[w].onsets += l.onsets;
+      }
+  }
+}
+
+void NativeBackend::compute_forces() {
+  prepare_forces();
+  const ForceBlock block = pick_force_block();
+  if (threads_ == 1) {
+    (this->*block)(0);
+    return;
+  }
+#ifdef SHAKER_HAVE_OPENMP
+#pragma omp parallel num_threads(threads_)
+  (this->*block)(omp_get_thread_num());
+  gather_thread_results();
+#endif
+}
+
+/// Every sort_interval rebuilds, re-sorts the arrays by space first (the list is renamed, then
+/// rebuilt), only from finite positions: a blown-up state is the build's to report. Returns
+/// false, with the failure set, when the positions are not finite.
+bool NativeBackend::rebuild_list() {
+  if (scene_.native.sort_interval > 0 && nl_.rebuilds() % scene_.native.sort_interval == 0 &&
+      std::all_of(p_.x.begin(), p_.x.end(), [](double v) { return std::isfinite(v); }) &&
+      std::all_of(p_.y.begin(), p_.y.end(), [](double v) { return std::isfinite(v); }))
+    sort_spatially();
+  if (nl_.build(p_.x, p_.y, p_.r)) return true;
+  // Between two guard checks the state blew up to non-finite positions: stop now, before a force
+  // pass runs on a list that no longer describes the particles.
+  NumericalFailure f;
+  f.kind = "nan", f.step = steps_, f.value = NAN;
+  f.message = "non-finite position at a neighbour-list rebuild (the state blew up between guard checks; time step too large?)";
+  failure_ = f;
+  return false;
 }
 
 void NativeBackend::step() {
@@ -283,33 +333,44 @@ void NativeBackend::step() {
     }
     return m;
   };
-  bool moved = false;
   if (nt == 1) {  // no OpenMP runtime call at all on one thread
-    moved = first_half(0, n);
+    const bool moved = first_half(0, n);
+    t_ = static_cast<double>(++steps_) * dt;  // from the step count: no accumulated round-off
+    if (moved && !rebuild_list()) return;
+    compute_forces();
   } else {
-    // The rows each thread owns in the force pass (elementwise, so any split gives the same bits;
-    // this one keeps a thread's particles in its own core's cache from pass to pass).
-    const std::vector<std::size_t>& rows = row_split_;
-#pragma omp parallel for schedule(static) num_threads(nt) reduction(|| : moved)
-    for (int t = 0; t < nt; ++t) moved = first_half(rows[t], rows[t + 1]) || moved;
+#ifdef SHAKER_HAVE_OPENMP
+    // One parallel region a step (a fork/join costs more than the barriers): kick and drift on
+    // each thread's rows of the last force pass (elementwise, so the split changes no bit; this
+    // one keeps a thread's particles in its own core's cache), the list rebuild and the pass's
+    // serial preparation on one thread, then the force pass.
+    // The container at the new time and its wall candidates can be settled before the drift
+    // (the candidates depend on the list's reference positions, not on the current ones); only
+    // a step that rebuilds the list needs a serial stretch, and a second barrier, in the region.
+    t_ = static_cast<double>(++steps_) * dt;
+    prepare_forces();
+    const ForceBlock block = pick_force_block();
+    bool failed = false;
+#pragma omp parallel num_threads(nt)
+    {
+      const int t = omp_get_thread_num();
+      const auto ut = static_cast<std::size_t>(t);
+      thread_moved_[ut] = first_half(row_split_[ut], row_split_[ut + 1]);
+#pragma omp barrier
+      // The same on every thread, so all of them meet the single or none does.
+      if (std::any_of(thread_moved_.begin(), thread_moved_.end(), [](std::uint8_t m) { return m != 0; })) {
+#pragma omp single
+        {
+          failed = !rebuild_list();
+          if (!failed) prepare_forces();
+        }  // an implicit barrier
+      }
+      if (!failed) (this->*block)(t);
+    }
+    if (failed) return;
+    gather_thread_results();
+#endif
   }
-  t_ = static_cast<double>(++steps_) * dt;  // from the step count: no accumulated round-off
-  // Every sort_interval rebuilds, re-sort the arrays by space first (the list is renamed, then
-  // rebuilt). Only from finite positions: a blown-up state is the build's to report.
-  if (moved && scene_.native.sort_interval > 0 && nl_.rebuilds() % scene_.native.sort_interval == 0 &&
-      std::all_of(p_.x.begin(), p_.x.end(), [](double v) { return std::isfinite(v); }) &&
-      std::all_of(p_.y.begin(), p_.y.end(), [](double v) { return std::isfinite(v); }))
-    sort_spatially();
-  if (moved && !nl_.build(p_.x, p_.y, p_.r)) {
-    // Between two guard checks the state blew up to non-finite positions: stop now, before a
-    // force pass runs on a list that no longer describes the particles.
-    NumericalFailure f;
-    f.kind = "nan", f.step = steps_, f.value = NAN;
-    f.message = "non-finite position at a neighbour-list rebuild (the state blew up between guard checks; time step too large?)";
-    failure_ = f;
-    return;
-  }
-  compute_forces();
   // The second half kick with the new forces is deferred to the next step's first pass over the
   // particles (one sweep of the velocities a step instead of two). Whatever reads velocities
   // between steps gets them as if kicked: read_state adds the kick on the fly, and a guard step
