@@ -15,6 +15,7 @@ inline bool kick_drift(std::size_t i0, std::size_t i1, double h, double dt, doub
                        double* __restrict y, double* __restrict vx, double* __restrict vy,
                        const double* __restrict fx, const double* __restrict fy, const double* __restrict im,
                        const double* __restrict xr, const double* __restrict yr, double limit2) {
+  int moved = 0;  // integer OR: vectorises, unlike a max over doubles without fast-math
   for (std::size_t i = i0; i < i1; ++i) {
     if constexpr (kPendingKick) {
       vx[i] += h * fx[i] * im[i];
@@ -24,9 +25,6 @@ inline bool kick_drift(std::size_t i0, std::size_t i1, double h, double dt, doub
     vy[i] += h * fy[i] * im[i];
     x[i] += dt * vx[i];
     y[i] += dt * vy[i];
-  }
-  int moved = 0;  // integer OR: vectorises, unlike a max over doubles without fast-math
-  for (std::size_t i = i0; i < i1; ++i) {
     const double dx = x[i] - xr[i], dy = y[i] - yr[i];
     moved |= dx * dx + dy * dy > limit2;
   }

@@ -56,7 +56,8 @@ class NativeBackend final : public Backend {
   void compute_forces();
   void prepare_forces();
   void gather_thread_results();
-  bool rebuild_list();
+  void sort_if_due();
+  void fail_at_rebuild();
   void sort_spatially();
   void apply_pending_kick();
   ForceBlock pick_force_block() const;
@@ -282,22 +283,22 @@ void NativeBackend::compute_forces() {
 #endif
 }
 
-/// Every sort_interval rebuilds, re-sorts the arrays by space first (the list is renamed, then
-/// rebuilt), only from finite positions: a blown-up state is the build's to report. Returns
-/// false, with the failure set, when the positions are not finite.
-bool NativeBackend::rebuild_list() {
+/// Every sort_interval rebuilds, re-sorts the arrays by space before the rebuild (the list is
+/// renamed, then rebuilt), only from finite positions: a blown-up state is the build's to report.
+void NativeBackend::sort_if_due() {
   if (scene_.native.sort_interval > 0 && nl_.rebuilds() % scene_.native.sort_interval == 0 &&
       std::all_of(p_.x.begin(), p_.x.end(), [](double v) { return std::isfinite(v); }) &&
       std::all_of(p_.y.begin(), p_.y.end(), [](double v) { return std::isfinite(v); }))
     sort_spatially();
-  if (nl_.build(p_.x, p_.y, p_.r)) return true;
-  // Between two guard checks the state blew up to non-finite positions: stop now, before a force
-  // pass runs on a list that no longer describes the particles.
+}
+
+/// Between two guard checks the state blew up to non-finite positions: stop now, before a force
+/// pass runs on a list that no longer describes the particles.
+void NativeBackend::fail_at_rebuild() {
   NumericalFailure f;
   f.kind = "nan", f.step = steps_, f.value = NAN;
   f.message = "non-finite position at a neighbour-list rebuild (the state blew up between guard checks; time step too large?)";
   failure_ = f;
-  return false;
 }
 
 void NativeBackend::step() {
@@ -336,14 +337,17 @@ void NativeBackend::step() {
   if (nt == 1) {  // no OpenMP runtime call at all on one thread
     const bool moved = first_half(0, n);
     t_ = static_cast<double>(++steps_) * dt;  // from the step count: no accumulated round-off
-    if (moved && !rebuild_list()) return;
+    if (moved) {
+      sort_if_due();
+      if (!nl_.build(p_.x, p_.y, p_.r)) return fail_at_rebuild();
+    }
     compute_forces();
   } else {
 #ifdef SHAKER_HAVE_OPENMP
     // One parallel region a step (a fork/join costs more than the barriers): kick and drift on
     // each thread's rows of the last force pass (elementwise, so the split changes no bit; this
-    // one keeps a thread's particles in its own core's cache), the list rebuild and the pass's
-    // serial preparation on one thread, then the force pass.
+    // one keeps a thread's particles in its own core's cache), on a rebuild step the list rebuild
+    // (the threads share its row scan), then the force pass.
     // The container at the new time and its wall candidates can be settled before the drift
     // (the candidates depend on the list's reference positions, not on the current ones); only
     // a step that rebuilds the list needs a serial stretch, and a second barrier, in the region.
@@ -360,9 +364,12 @@ void NativeBackend::step() {
       // The same on every thread, so all of them meet the single or none does.
       if (std::any_of(thread_moved_.begin(), thread_moved_.end(), [](std::uint8_t m) { return m != 0; })) {
 #pragma omp single
+        sort_if_due();
+        const bool built = nl_.build(p_.x, p_.y, p_.r);  // shared out among the threads
+#pragma omp single
         {
-          failed = !rebuild_list();
-          if (!failed) prepare_forces();
+          failed = !built;
+          failed ? fail_at_rebuild() : prepare_forces();
         }  // an implicit barrier
       }
       if (!failed) (this->*block)(t);

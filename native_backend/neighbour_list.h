@@ -16,7 +16,8 @@ class NeighbourList {
 
   /// Rebuilds from positions and radii, carrying the history of pairs that stay listed. Returns
   /// false, leaving the list as it was, when a position is not finite (a blown-up state must end
-  /// the run as a numerical failure, not size a grid from infinities).
+  /// the run as a numerical failure, not size a grid from infinities). Call it from one thread,
+  /// or from every thread of a parallel region, which then share the work (the same list).
   bool build(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r);
   /// Renames the particles after the arrays were re-sorted (where[old] = new), keeping every
   /// listed pair and its history; the next build() merges against the renamed rows. A pair's
@@ -55,6 +56,15 @@ class NeighbourList {
   // Scratch reused across builds (no allocation in steady state).
   std::vector<std::int32_t> cell_start_, cell_items_, cell_of_, new_start_, new_j_;
   std::vector<double> cell_x_, cell_y_, cell_r_;  ///< positions and radii in cell order
+  std::vector<std::vector<std::int32_t>> parts_;  ///< each thread's rows of a build
+  long nx_ = 0, ny_ = 0;                          ///< grid of the build in progress
+  bool binned_ = false;
+
+  bool bin(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r);
+  void scan_rows(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r,
+                 std::size_t i0, std::size_t i1, std::vector<std::int32_t>& rows);
+  void place_rows(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& r,
+                  std::size_t i0, std::size_t i1, const std::vector<std::int32_t>& rows, std::size_t offset);
   std::vector<double> new_xi_;
   long rebuilds_ = 0;
 };

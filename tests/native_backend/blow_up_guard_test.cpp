@@ -44,11 +44,17 @@ TEST(NativeBlowUp, StiffnessTimesAThousandPastTheCheckStopsWithAGuard) {
   }
   Scene s = parse_scene(spec);
   s.allow_unstable = true;
-  auto b = find_backend("native", "backend").create(s, 1);
-  long k = 0;
-  for (; k < 20000 && !b->failure(); ++k) b->step();
-  ASSERT_NE(b->failure(), nullptr) << "ran " << k << " steps";
-  EXPECT_FALSE(b->failure()->kind.empty());
+  for (int threads : {1, 2}) {  // on two threads the rebuild runs inside the step's parallel region
+    SCOPED_TRACE(threads);
+    auto b = find_backend("native", "backend").create(s, threads);
+    long k = 0;
+    for (; k < 20000 && !b->failure(); ++k) b->step();
+    ASSERT_NE(b->failure(), nullptr) << "ran " << k << " steps";
+    EXPECT_FALSE(b->failure()->kind.empty());
+    const long stopped_at = b->steps_taken();
+    b->step();
+    EXPECT_EQ(b->steps_taken(), stopped_at) << "a failed backend must not step on";
+  }
 }
 
 }  // namespace
