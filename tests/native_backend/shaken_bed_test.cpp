@@ -6,6 +6,9 @@
 #include <set>
 
 #include <gtest/gtest.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "native_backend/native_backend.h"
 #include "native_backend/neighbour_list.h"
@@ -50,6 +53,43 @@ TEST(NativeNeighbourList, ListMatchesBruteForceOnRandomSets) {
       }
     }
   EXPECT_EQ(listed.size(), expected);
+}
+
+TEST(NativeNeighbourList, ABuildSharedAmongThreadsGivesTheOneThreadListAndHistory) {
+  Rng rng(5);
+  const int n = 3000;
+  std::vector<double> x(n), y(n), r(n);
+  for (int i = 0; i < n; ++i) x[i] = rng.uniform(0, 0.06), y[i] = rng.uniform(0, 0.03), r[i] = rng.uniform(4.5e-4, 5.5e-4);
+  native::NeighbourList one(2e-4, true);
+  ASSERT_TRUE(one.build(x, y, r));
+  for (std::size_t k = 0; k < one.history().size(); ++k) one.history()[k] = static_cast<double>(k) + 0.5;  // springs to carry
+  for (int threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    native::NeighbourList shared = one, serial = one;
+    std::vector<double> xm = x;
+    for (int i = 0; i < n; i += 7) xm[static_cast<std::size_t>(i)] += 1.5e-4;  // some pairs leave, some join
+    bool ok[8] = {};
+#pragma omp parallel num_threads(threads)
+    {
+#ifdef _OPENMP
+      ok[omp_get_thread_num()] = shared.build(xm, y, r);
+#else
+      ok[0] = shared.build(xm, y, r);
+#endif
+    }
+    ASSERT_TRUE(serial.build(xm, y, r));
+    for (int t = 0; t < threads; ++t) EXPECT_TRUE(ok[t]) << "thread " << t;
+    EXPECT_EQ(shared.row_start(), serial.row_start());
+    EXPECT_EQ(shared.partner(), serial.partner());
+    EXPECT_EQ(shared.owner(), serial.owner());
+    EXPECT_EQ(shared.touch_distance2(), serial.touch_distance2());
+    EXPECT_EQ(shared.history(), serial.history());
+    EXPECT_EQ(shared.rebuilds(), serial.rebuilds());
+    std::size_t carried = 0;
+    for (double v : serial.history()) carried += v != 0;
+    EXPECT_GT(carried, serial.pair_count() / 2) << "most springs should survive the move";
+    EXPECT_LT(carried, serial.pair_count()) << "the move should add pairs";
+  }
 }
 
 TEST(NativeNeighbourList, ProductionSkinGivesBitwiseTheAllPairsTrajectoryOnAShakenBed) {
