@@ -1,0 +1,68 @@
+// The touch test of the pair pass (AVX-512 when the build has it: gathers or, when eight entries
+// span fewer than eight rows, a masked load and a permute; else a scalar loop) against a plain
+// loop over the entries: the same touching entries in the same order, separated springs dropped.
+
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "native_backend/force_pass.h"
+#include "native_backend/neighbour_list.h"
+#include "scene/packing.h"
+
+namespace shaker::native {
+namespace {
+
+TEST(NativeTouchTest, CompactsExactlyTheOverlappingEntriesAndDropsSeparatedSprings) {
+  // Dense and sparse regions: short rows (the permute path) and rows far apart in index (the
+  // gather path); some particles isolated, so some rows are empty.
+  Rng rng(11);
+  const int n = 2000;
+  std::vector<double> x(n), y(n), r(n);
+  for (int i = 0; i < n; ++i) {
+    const double spread = i < n / 2 ? 0.02 : 0.08;
+    x[i] = rng.uniform(0, spread), y[i] = rng.uniform(0, 0.02), r[i] = rng.uniform(4.5e-4, 5.5e-4);
+  }
+  NeighbourList nl(3e-4, true);
+  ASSERT_TRUE(nl.build(x, y, r));
+  const auto m = static_cast<std::int32_t>(nl.pair_count());
+  ASSERT_GT(m, 1000);
+  std::vector<double> xi(static_cast<std::size_t>(m));
+  for (std::int32_t k = 0; k < m; ++k) xi[static_cast<std::size_t>(k)] = rng.uniform(-1e-6, 1e-6);
+
+  // The reference: one entry at a time.
+  std::vector<std::int32_t> want;
+  std::vector<double> want_xi = xi;
+  for (std::int32_t k = 0; k < m; ++k) {
+    const std::int32_t i = nl.owner()[static_cast<std::size_t>(k)], j = nl.partner()[static_cast<std::size_t>(k)];
+    const double dx = x[static_cast<std::size_t>(i)] - x[static_cast<std::size_t>(j)];
+    const double dy = y[static_cast<std::size_t>(i)] - y[static_cast<std::size_t>(j)];
+    const double rs = r[static_cast<std::size_t>(i)] + r[static_cast<std::size_t>(j)];
+    if (dx * dx + dy * dy < rs * rs) want.push_back(k);
+    else want_xi[static_cast<std::size_t>(k)] = 0;
+  }
+  ASSERT_GT(want.size(), 100u);
+  ASSERT_LT(want.size(), static_cast<std::size_t>(m));
+
+  // Over the whole list and over a block starting mid-row (a thread's block boundary).
+  for (std::int32_t k0 : {0, 37}) {
+    SCOPED_TRACE(k0);
+    std::vector<double> got_xi = xi;
+    std::vector<std::int32_t> hit(static_cast<std::size_t>(m + 8)), hi(hit.size()), hj(hit.size());
+    const std::size_t hits = touching_entries<true>(x.data(), y.data(), nl.touch_distance2().data(), nl.owner().data(),
+                                                    nl.partner().data(), got_xi.data(), k0, m, hit.data(), hi.data(), hj.data());
+    std::vector<std::int32_t> expected;
+    for (std::int32_t k : want)
+      if (k >= k0) expected.push_back(k);
+    ASSERT_EQ(hits, expected.size());
+    for (std::size_t h = 0; h < hits; ++h) {
+      ASSERT_EQ(hit[h], expected[h]) << "hit " << h;
+      EXPECT_EQ(hi[h], nl.owner()[static_cast<std::size_t>(hit[h])]);
+      EXPECT_EQ(hj[h], nl.partner()[static_cast<std::size_t>(hit[h])]);
+    }
+    for (std::int32_t k = k0; k < m; ++k) EXPECT_EQ(got_xi[static_cast<std::size_t>(k)], want_xi[static_cast<std::size_t>(k)]) << k;
+  }
+}
+
+}  // namespace
+}  // namespace shaker::native
