@@ -3,9 +3,9 @@
 // particle pairs from the neighbour list, then the walls of the block's particles. A thread writes
 // the forces of its own rows only; a pair whose partner lies in a later block is spilled (see
 // Spill) and added by the partner's thread after a barrier, in thread order: no atomics, no
-// full-size per-thread buffers, the same bits for a given thread count. Instantiated once per (normal role, tangential role, clamp,
-// wall-load recording) combination; the choice is made once per step outside the loops
-// (see NativeBackend::compute_forces).
+// full-size per-thread buffers, the same bits for a given thread count. Instantiated once per
+// (normal role, tangential role, clamp, wall-load recording) combination; the choice is made once
+// per step outside the loops (see NativeBackend::pick_force_block).
 
 #include <climits>
 #include <cstdint>
