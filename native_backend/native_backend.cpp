@@ -88,6 +88,7 @@ class NativeBackend final : public Backend {
   std::vector<std::uint8_t> thread_moved_;
   std::vector<TouchingPairs> touching_;        ///< per-thread scratch of the pair pass
   std::vector<std::size_t> row_split_;
+  long split_build_ = -1;                      ///< NeighbourList::rebuilds() the row split was made for
   std::vector<std::int32_t> id_;               ///< spawn id of each slot (the arrays are re-sorted)
   long sorts_ = 0;
   double r_max_ = 0;                           ///< largest radius (m): the sort's cell is 2 r_max + skin
@@ -235,14 +236,16 @@ NativeBackend::ForceBlock NativeBackend::pick_force_block() const {
 }
 
 /// The serial part of a force pass: the container's geometry at t, the wall candidates, and (on
-/// several threads) each thread's block of rows, balanced by list entries.
+/// several threads, after a rebuild) each thread's block of rows, balanced by list entries.
 void NativeBackend::prepare_forces() {
   g_.y_floor = motion_.y(t_);
   g_.v_wall = motion_.v(t_);
   g_.top = g_.y_floor + scene_.container.wall_height;
   if (wall_candidates_.stale(nl_, g_)) wall_candidates_.select(p_, nl_, g_, wc_);
   loads_.clear();
-  if (threads_ == 1) return;
+  // The split depends on the list only: recomputed when it was rebuilt.
+  if (threads_ == 1 || split_build_ == nl_.rebuilds()) return;
+  split_build_ = nl_.rebuilds();
   const std::size_t n = p_.size();
   const auto& start = nl_.row_start();
   std::vector<std::size_t>& rows = row_split_;

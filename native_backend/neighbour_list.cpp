@@ -12,16 +12,6 @@
 
 namespace shaker::native {
 
-bool NeighbourList::needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const {
-  if (x_ref_.size() != x.size()) return true;
-  const double lim2 = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    double dx = x[i] - x_ref_[i], dy = y[i] - y_ref_[i];
-    if (dx * dx + dy * dy > lim2) return true;
-  }
-  return false;
-}
-
 namespace {
 int team_size() {
 #ifdef _OPENMP

@@ -24,8 +24,6 @@ class NeighbourList {
   /// spring elongation is unchanged when its partners swap roles (the slip along t = z x n is the
   /// same seen from either side).
   void renumber(const std::vector<std::int32_t>& where);
-  /// True when some particle moved more than skin/2 since the last build.
-  bool needs_rebuild(const std::vector<double>& x, const std::vector<double>& y) const;
 
   /// Positions at the last build, and the squared displacement (skin/2)^2 that forces a rebuild.
   const double* x_ref() const { return x_ref_.data(); }
