@@ -56,6 +56,7 @@ class NativeBackend final : public Backend {
   void compute_forces();
   void prepare_forces();
   void gather_thread_results();
+  void apply_spills();
   void sort_if_due();
   void fail_at_rebuild();
   void sort_spatially();
@@ -180,8 +181,8 @@ void NativeBackend::force_block(int t) {
   // Runs inside a parallel region, on every thread. Deterministic for a given thread count:
   // thread t owns a fixed block of rows (balanced by list entries, see prepare_forces) and writes
   // the forces of those particles only; a pair whose partner lies in a later block is spilled,
-  // and after one barrier each thread adds the spills aimed at its block, from the threads before
-  // it in thread order. No atomics, no per-thread copy of the force arrays.
+  // and after the region's join apply_spills adds them in thread order (no barrier inside the
+  // region for it). No atomics, no per-thread copy of the force arrays.
   const int nt = threads_;
   const auto ut = static_cast<std::size_t>(t);
   const std::size_t r0 = row_split_[ut], r1 = row_split_[ut + 1];
@@ -197,16 +198,23 @@ void NativeBackend::force_block(int t) {
   const std::size_t w1 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r1)) - cand);
   contacts += wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, cand, w0, w1, thread_loads_[ut]);
   thread_contacts_[ut] = contacts;
-#pragma omp barrier
-  for (int u = 0; u < t; ++u) {
+#endif
+}
+
+/// The spilled pairs added to their partners' forces, serially in thread order: for a particle,
+/// the same additions in the same order as when its block's thread added them after a barrier
+/// (the same bits), but without that barrier; a few hundred entries a step at 16k particles.
+void NativeBackend::apply_spills() {
+  double* fx = p_.fx.data();
+  double* fy = p_.fy.data();
+  double* tq = p_.tq.data();
+  for (int u = 0; u + 1 < threads_; ++u) {
     const Spill& sp = spills_[static_cast<std::size_t>(u)];
     for (std::size_t e = 0; e < sp.size; ++e) {
       const auto j = static_cast<std::size_t>(sp.j[e]);
-      if (j < r0 || j >= r1) continue;
       fx[j] += sp.fx[e], fy[j] += sp.fy[e], tq[j] += sp.tq[e];
     }
   }
-#endif
 }
 
 template <NormalRole N, TangentialRole T>
@@ -259,6 +267,7 @@ void NativeBackend::prepare_forces() {
 
 /// The threads' contact counts and wall loads, summed in thread order.
 void NativeBackend::gather_thread_results() {
+  apply_spills();
   contacts_ = 0;
   for (int t = 0; t < threads_; ++t) {
     const auto ut = static_cast<std::size_t>(t);
