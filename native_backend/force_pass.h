@@ -2,8 +2,8 @@
 // The force pass of one step, in two parts that each thread runs on its own block of rows:
 // particle pairs from the neighbour list, then the walls of the block's particles. A thread writes
 // the forces of its own rows only; a pair whose partner lies in a later block is spilled (see
-// Spill) and added by the partner's thread after a barrier, in thread order: no atomics, no
-// full-size per-thread buffers, the same bits for a given thread count. Instantiated once per
+// Spill) and added after the threads' join, in thread order (NativeBackend::apply_spills): no
+// atomics, no full-size per-thread buffers, the same bits for a given thread count. Instantiated once per
 // (normal role, tangential role, clamp, wall-load recording) combination; the choice is made once
 // per step outside the loops (see NativeBackend::pick_force_block).
 
