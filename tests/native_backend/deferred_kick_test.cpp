@@ -37,14 +37,9 @@ TEST(NativeDeferredKick, FreeFallVelocityBetweenStepsIsVelocityVerletsClosedForm
 }
 
 Scene shaken_bed(int guard_interval) {
-  return parse_scene(nlohmann::json{
-      {"particles", {{"count", 300}, {"diameter", {{"min", 0.9e-3}, {"max", 1.1e-3}}}, {"density", 2500}}},
-      {"container", {{"width_over_d", 15}, {"wall_height_over_d", 100}}},
-      {"vibration", {{"frequency", 20}, {"amplitude_over_d", 1.0}}},
-      {"materials", test::table1_materials()},
-      {"time_step", {{"dt", 3.504e-6}}},
-      {"native", {{"guard_interval", guard_interval}}},
-      {"run", {{"warmup_cycles", 1}, {"measure_cycles", 1}}}});
+  nlohmann::json j = test::small_shaken_bed(300, 15);
+  j["native"] = {{"guard_interval", guard_interval}};
+  return parse_scene(j);
 }
 
 TEST(NativeDeferredKick, ShakenBedReadsTheSameBitsAsAKickAtEveryStep) {

@@ -63,21 +63,9 @@ Scene compressed_frictional_lattice(int sort_interval) {
   // Every particle touches its neighbours from the first step (pitch 0.995 d_mean), Table 1
   // friction; skin 0, so the list is rebuilt, and with sort_interval 1 the arrays re-sorted, at
   // every step while the lattice expands.
-  Rng rng(3);
-  nlohmann::json list = nlohmann::json::array();
-  const double pitch = 0.995e-3;
-  for (int i = 0; i < 400; ++i) {
-    const int row = i / 20, col = i % 20;
-    list.push_back({{"x", (col + 0.75 + 0.5 * (row % 2)) * pitch}, {"y", (row * std::sqrt(3.0) / 2 + 0.55) * pitch},
-                    {"d", rng.uniform(0.9e-3, 1.1e-3)}, {"vx", rng.uniform(-0.02, 0.02)}});
-  }
-  return parse_scene(nlohmann::json{{"particles", {{"list", list}, {"density", 2500}}},
-                                    {"container", {{"width", 21.5 * pitch}, {"wall_height", 0.1}}},
-                                    {"vibration", {{"frequency", 20}, {"amplitude_over_d", 1.0}}},
-                                    {"materials", test::table1_materials()},
-                                    {"time_step", {{"dt", 3.504e-6}}},
-                                    {"native", {{"skin_over_d", 0.0}, {"sort_interval", sort_interval}}},
-                                    {"run", {{"settle", false}, {"warmup_cycles", 1}, {"measure_cycles", 1}}}});
+  nlohmann::json j = test::compressed_lattice(3, true);
+  j["native"] = {{"skin_over_d", 0.0}, {"sort_interval", sort_interval}};
+  return parse_scene(j);
 }
 
 TEST(SpatialOrder, ARunThatReSortsAtEveryRebuildIsTheSamePhysicsToRounding) {

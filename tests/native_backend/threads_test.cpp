@@ -7,22 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "native_backend/native_backend.h"
-#include "scene/packing.h"
 #include "scene/scene_json.h"
 #include "support/small_scenes.h"
 
 namespace shaker {
 namespace {
 
-Scene shaken_bed() {
-  return parse_scene(nlohmann::json{
-      {"particles", {{"count", 400}, {"diameter", {{"min", 0.9e-3}, {"max", 1.1e-3}}}, {"density", 2500}}},
-      {"container", {{"width_over_d", 20}, {"wall_height_over_d", 100}}},
-      {"vibration", {{"frequency", 20}, {"amplitude_over_d", 1.0}}},
-      {"materials", test::table1_materials()},
-      {"time_step", {{"dt", 3.504e-6}}},
-      {"run", {{"warmup_cycles", 1}, {"measure_cycles", 1}}}});
-}
+Scene shaken_bed() { return parse_scene(test::small_shaken_bed(400, 20)); }
 
 void advance(Backend& b, long settle_steps, long shaken_steps) {
   for (long k = 0; k < settle_steps; ++k) b.step();
@@ -81,20 +72,7 @@ Scene compressed_lattice() {
   // neighbours from the first step. The thread count changes only the order of the additions, so
   // after a few steps the states agree to rounding (a trajectory over many collisions would not:
   // rounding differences grow chaotically).
-  Rng rng(11);
-  nlohmann::json list = nlohmann::json::array();
-  const double pitch = 0.995e-3;
-  for (int i = 0; i < 400; ++i) {
-    const int row = i / 20, col = i % 20;
-    list.push_back({{"x", (col + 0.75 + 0.5 * (row % 2)) * pitch}, {"y", (row * std::sqrt(3.0) / 2 + 0.55) * pitch},
-                    {"d", rng.uniform(0.9e-3, 1.1e-3)}});
-  }
-  return parse_scene(nlohmann::json{{"particles", {{"list", list}, {"density", 2500}}},
-                                     {"container", {{"width", 21.5 * pitch}, {"wall_height", 0.1}}},
-                                     {"vibration", {{"frequency", 20}, {"amplitude_over_d", 1.0}}},
-                                     {"materials", test::table1_materials()},
-                                     {"time_step", {{"dt", 3.504e-6}}},
-                                     {"run", {{"settle", false}, {"warmup_cycles", 1}, {"measure_cycles", 1}}}});
+  return parse_scene(test::compressed_lattice(11, false));
 }
 
 }  // namespace

@@ -14,4 +14,14 @@ nlohmann::json single_particle_on_floor(double d, double y, double vx, double vy
 /// Two particles approaching head-on along x in free space.
 nlohmann::json two_particle_collision(double d1, double d2, double v_rel, double gap);
 
+/// A small bed of `count` particles (0.9-1.1 mm) poured into a container `width_over_d` wide and
+/// shaken at 20 Hz, a = d (Table 1 materials, dt = 3.504 us): the threads' and the deferred
+/// kick's tests. A test adds its own "native" settings.
+nlohmann::json small_shaken_bed(int count, double width_over_d);
+
+/// 400 particles on a compressed triangular lattice (pitch 0.995 d_mean, diameters 0.9-1.1 mm
+/// drawn with Rng(seed), and with `random_vx` a horizontal velocity in +-0.02 m/s each): every
+/// particle touches its neighbours from the first step. No settling.
+nlohmann::json compressed_lattice(unsigned seed, bool random_vx);
+
 }  // namespace shaker::test
