@@ -1,7 +1,11 @@
 #include "contact/contact_law.h"
 
+#include <atomic>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numbers>
+#include <tuple>
 
 namespace shaker {
 
@@ -14,8 +18,13 @@ double pair_effective_mass(const Scene& s, double d1, double d2) {
 
 double rotational_factor(Inertia inertia) { return inertia == Inertia::Disc ? 3.0 : 3.5; }
 
-ImpactFigures simulate_normal_impact(const ContactModelDef& model, const PairLaw& law, double m_eff, double v0,
-                                     bool clamp) {
+namespace {
+
+std::atomic<long> g_integrations{0};
+
+ImpactFigures integrate_normal_impact(const ContactModelDef& model, const PairLaw& law, double m_eff, double v0,
+                                      bool clamp) {
+  ++g_integrations;
   // RK4 on m delta'' = -F(delta, delta'), from delta = 0, delta' = v0 until delta < 0 (or F < 0 when clamped).
   auto force = [&](double d, double dd) {
     if (model.normal == NormalRole::Linear) return law.k_n * d + law.nu_n * dd;
@@ -46,6 +55,34 @@ ImpactFigures simulate_normal_impact(const ContactModelDef& model, const PairLaw
     d = nd, v = nv, t += h;
   }
   return {m_eff, NAN, NAN};
+}
+
+}  // namespace
+
+long normal_impact_integrations() { return g_integrations.load(); }
+
+ImpactFigures simulate_normal_impact(const ContactModelDef& model, const PairLaw& law, double m_eff, double v0,
+                                     bool clamp) {
+  // A pure function of these inputs, and a Hertz calibration integrates ~10^2 impacts of ~10^4 RK4
+  // steps (about a second): `shaker run` resolves the law in its spec check, in the backend and for
+  // the observers, so the figures are remembered (bitwise the same: the same integration). The
+  // force depends on the normal role, k_n and nu_n only.
+  using Key = std::tuple<int, double, double, double, double, bool>;
+  static std::mutex mutex;
+  static std::map<Key, ImpactFigures> memo;
+  const Key key{static_cast<int>(model.normal), law.k_n, law.nu_n, m_eff, v0, clamp};
+  const bool finite = std::isfinite(law.k_n) && std::isfinite(law.nu_n) && std::isfinite(m_eff) && std::isfinite(v0);
+  if (finite) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = memo.find(key); it != memo.end()) return it->second;
+  }
+  const ImpactFigures f = integrate_normal_impact(model, law, m_eff, v0, clamp);
+  if (finite) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (memo.size() >= 4096) memo.clear();  // bounded: a sweep over many materials
+    memo.emplace(key, f);
+  }
+  return f;
 }
 
 namespace {

@@ -43,8 +43,11 @@ struct ResolvedContact {
 ResolvedContact resolve_contact(const Scene& scene);
 
 /// Normal impact of a resolved law by fine numerical integration (any normal/damping role).
+/// Remembered per inputs (a calibration integrates many): the same figures for the same inputs.
 ImpactFigures simulate_normal_impact(const ContactModelDef& model, const PairLaw& law, double m_eff, double v0,
                                      bool clamp);
+/// How many impacts simulate_normal_impact has integrated in this process (not remembered ones).
+long normal_impact_integrations();
 
 /// The snapped time step of the native backend.
 struct TimeStepPlan {

@@ -51,6 +51,31 @@ TEST(ContactCalibration, EveryModelMatchesMeanPairRestitutionAndContactTime) {
   }
 }
 
+TEST(ContactCalibration, ASecondResolveOfTheSameSceneIntegratesNoImpactAndGivesTheSameLaw) {
+  // `shaker run` resolves a scene's law several times (spec check, backend, observers); a Hertz
+  // calibration integrates ~10^2 impacts, so the figures are remembered per input.
+  auto spec = baseline();
+  spec["contact_model"] = "hertz_mindlin";
+  spec["materials"]["particle_particle"]["k_n"] = 5289 * 1.25;  // a law no other test resolves
+  const Scene scene = parse_scene(spec);
+  const long before = normal_impact_integrations();
+  const ResolvedContact first = resolve_contact(scene);
+  const long integrated = normal_impact_integrations() - before;
+  EXPECT_GT(integrated, 10) << "a Hertz calibration integrates many impacts";
+  const ResolvedContact second = resolve_contact(scene);
+  EXPECT_EQ(normal_impact_integrations() - before, integrated) << "the second resolve integrates none";
+  EXPECT_EQ(second.pp.k_n, first.pp.k_n);
+  EXPECT_EQ(second.pp.nu_n, first.pp.nu_n);
+  EXPECT_EQ(second.pw.k_n, first.pw.k_n);
+  EXPECT_EQ(second.pp_mean.e, first.pp_mean.e);
+  EXPECT_EQ(second.pp_large.t_c, first.pp_large.t_c);
+  // A different input is integrated, not served from the memo.
+  spec["materials"]["particle_particle"]["k_n"] = 5289 * 1.5;
+  const ResolvedContact other = resolve_contact(parse_scene(spec));
+  EXPECT_GT(normal_impact_integrations() - before, integrated);
+  EXPECT_NE(other.pp.k_n, first.pp.k_n);
+}
+
 TEST(ContactCalibration, HertzModelReproducesItsCalibrationInADemImpact) {
   auto [e, tc] = dem_pair_impact("hertz_mindlin", 0.12566);
   EXPECT_NEAR(e, 0.800, 0.005);
