@@ -265,7 +265,8 @@ void NativeBackend::prepare_forces() {
   }
 }
 
-/// The threads' contact counts and wall loads, summed in thread order.
+/// After a threaded force pass: the spills added, then the threads' contact counts and wall loads
+/// summed in thread order.
 void NativeBackend::gather_thread_results() {
   apply_spills();
   contacts_ = 0;

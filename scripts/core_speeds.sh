@@ -2,7 +2,7 @@
 # The speed of each core of this machine for the same work: `shaker bench` of the baseline
 # (1 000 particles, one thread) pinned to each CPU in turn (taskset), in alternating rounds, so a
 # machine-wide speed change hits every core alike. On the 2-vCPU VMs of this project one core has
-# run 25-30 % slower than the other for minutes at a time; a two-thread run then goes at the pace
+# run 25-33 % slower than the other for minutes at a time; a two-thread run then goes at the pace
 # of the slower one. Run it next to a thread-scaling measurement to read that measurement.
 #
 # Usage: scripts/core_speeds.sh [--rounds R (3)]
