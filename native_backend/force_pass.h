@@ -2,7 +2,7 @@
 // The force pass of one step, in two parts that each thread runs on its own block of rows:
 // particle pairs from the neighbour list, then the walls of the block's particles. A thread writes
 // the forces of its own rows only; a pair whose partner lies in a later block is spilled (see
-// Spill) and added after the threads' join, in thread order (NativeBackend::apply_spills): no
+// Spill) and added after the force pass's barrier, in thread order (NativeBackend::apply_spills): no
 // atomics, no full-size per-thread buffers, the same bits for a given thread count. Instantiated once per
 // (normal role, tangential role, clamp, wall-load recording) combination; the choice is made once
 // per step outside the loops (see NativeBackend::pick_force_block).

@@ -8,7 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <functional>
 #include <sstream>
+#include <stdexcept>
 
 #include "contact/contact_law.h"
 #include "native_backend/force_pass.h"
@@ -40,6 +43,7 @@ class NativeBackend final : public Backend {
   long steps_taken() const override { return steps_; }
   void start_vibration() override { motion_.start(t_); }
   void step() override;
+  void advance(long steps, const std::function<void()>& after_step) override;
   const NumericalFailure* failure() const override { return failure_ ? &*failure_ : nullptr; }
   void read_state(ParticleState& out) const override;
   ContainerState container() const override { return {motion_.y(t_), motion_.v(t_)}; }
@@ -61,6 +65,12 @@ class NativeBackend final : public Backend {
   void fail_at_rebuild();
   void sort_spatially();
   void apply_pending_kick();
+  bool first_half(std::size_t i0, std::size_t i1, bool pending);
+  bool first_half_fused(int thread);
+  bool first_half_boundary();
+  void mark_boundary();
+  void end_step();
+  void advance_threads(long steps, const std::function<void()>& after_step);
   ForceBlock pick_force_block() const;
   template <NormalRole N, TangentialRole T>
   ForceBlock pick_clamp_record() const;
@@ -86,9 +96,19 @@ class NativeBackend final : public Backend {
   std::vector<Spill> spills_;                  ///< per-thread pairs aimed at later blocks (threads > 1)
   std::vector<WallLoads> thread_loads_;
   std::vector<long> thread_contacts_;
+  /// Per thread, whether its first half moved a particle past skin/2: two sets, by the parity of
+  /// the step the first half belongs to. A thread fusing the next step's first half writes while
+  /// a slower one may still read this step's flags (see advance_threads).
   std::vector<std::uint8_t> thread_moved_;
+  std::uint8_t* moved_flags(long step) { return thread_moved_.data() + (step & 1) * threads_; }
+  std::vector<std::uint8_t> boundary_mark_;  ///< mark_boundary's per-particle flags
   std::vector<TouchingPairs> touching_;        ///< per-thread scratch of the pair pass
   std::vector<std::size_t> row_split_;
+  /// Per thread, its block's particles that are partners of an earlier block's rows (ascending):
+  /// the earlier blocks' threads read their positions and velocities in the force pass, and their
+  /// forces are complete only once the spills are added, so a fused first half leaves them out.
+  std::vector<std::vector<std::int32_t>> boundary_;
+  bool ahead_ = false;                         ///< inside advance: the particles are already in the next step
   long split_build_ = -1;                      ///< NeighbourList::rebuilds() the row split was made for
   std::vector<std::int32_t> id_;               ///< spawn id of each slot (the arrays are re-sorted)
   long sorts_ = 0;
@@ -152,7 +172,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
     spills_.resize(static_cast<std::size_t>(threads_));
     thread_loads_.assign(static_cast<std::size_t>(threads_), WallLoads{});
     thread_contacts_.assign(static_cast<std::size_t>(threads_), 0);
-    thread_moved_.assign(static_cast<std::size_t>(threads_), 0);
+    thread_moved_.assign(2 * static_cast<std::size_t>(threads_), 0);
   }
   if (!nl_.build(p_.x, p_.y, p_.r)) throw SpecError("/particles", "non-finite initial particle position");
   if (s.native.sort_interval > 0) {
@@ -181,8 +201,8 @@ void NativeBackend::force_block(int t) {
   // Runs inside a parallel region, on every thread. Deterministic for a given thread count:
   // thread t owns a fixed block of rows (balanced by list entries, see prepare_forces) and writes
   // the forces of those particles only; a pair whose partner lies in a later block is spilled,
-  // and after the region's join apply_spills adds them in thread order (no barrier inside the
-  // region for it). No atomics, no per-thread copy of the force arrays.
+  // and after the barrier that ends the force pass one thread adds them in thread order
+  // (apply_spills, in the step's serial tail). No atomics, no per-thread copy of the force arrays.
   const int nt = threads_;
   const auto ut = static_cast<std::size_t>(t);
   const std::size_t r0 = row_split_[ut], r1 = row_split_[ut + 1];
@@ -203,7 +223,7 @@ void NativeBackend::force_block(int t) {
 
 /// The spilled pairs added to their partners' forces, serially in thread order: for a particle,
 /// the same additions in the same order as when its block's thread added them after a barrier
-/// (the same bits), but without that barrier; a few hundred entries a step at 16k particles.
+/// (the same bits), in the step's serial tail instead; a few hundred entries a step at 16k.
 void NativeBackend::apply_spills() {
   double* fx = p_.fx.data();
   double* fy = p_.fy.data();
@@ -263,6 +283,7 @@ void NativeBackend::prepare_forces() {
     std::int32_t target = static_cast<std::int32_t>(static_cast<double>(start[n]) * t / threads_);
     rows[t] = static_cast<std::size_t>(std::lower_bound(start.begin(), start.end() - 1, target) - start.begin());
   }
+  mark_boundary();
 }
 
 /// After a threaded force pass: the spills added, then the threads' contact counts and wall loads
@@ -314,10 +335,11 @@ void NativeBackend::fail_at_rebuild() {
   failure_ = f;
 }
 
-void NativeBackend::step() {
-  if (failure_) return;
+/// Kick (half step) and drift of particles [i0, i1), with the neighbour-list rebuild test in the
+/// same sweep; with `pending`, the last step's deferred second half kick first. Elementwise, so
+/// which thread sweeps which particles cannot change a bit. True when one moved past skin/2.
+bool NativeBackend::first_half(std::size_t i0, std::size_t i1, bool pending) {
   const double dt = plan_.dt, h = 0.5 * dt;
-  const std::size_t n = p_.size();
   double* __restrict x = p_.x.data();
   double* __restrict y = p_.y.data();
   double* __restrict vx = p_.vx.data();
@@ -328,78 +350,184 @@ void NativeBackend::step() {
   const double* __restrict tq = p_.tq.data();
   const double* __restrict im = p_.inv_m.data();
   const double* __restrict iI = p_.inv_I.data();
-  // Kick (half step) and drift, with the neighbour-list rebuild test in the same sweep.
-  // Elementwise, so threads cannot change the result.
   const double* xr = nl_.x_ref();
   const double* yr = nl_.y_ref();
   const double lim2 = nl_.rebuild_threshold2();
-  const int nt = threads_;
-  const bool pending = kick_pending_;
-  kick_pending_ = false;
-  auto first_half = [&](std::size_t i0, std::size_t i1) {
-    bool m;
-    if (pending) {
-      m = kick_drift<true>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2);
-      if (rotation_) kick_rotation<true>(i0, i1, h, w, tq, iI);
-    } else {
-      m = kick_drift<false>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2);
-      if (rotation_) kick_rotation<false>(i0, i1, h, w, tq, iI);
-    }
-    return m;
-  };
-  if (nt == 1) {  // no OpenMP runtime call at all on one thread
-    const bool moved = first_half(0, n);
-    t_ = static_cast<double>(++steps_) * dt;  // from the step count: no accumulated round-off
-    if (moved) {
-      sort_if_due();
-      if (!nl_.build(p_.x, p_.y, p_.r)) return fail_at_rebuild();
-    }
-    compute_forces();
+  bool moved;
+  if (pending) {
+    moved = kick_drift<true>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2);
+    if (rotation_) kick_rotation<true>(i0, i1, h, w, tq, iI);
   } else {
-#ifdef SHAKER_HAVE_OPENMP
-    // One parallel region a step (a fork/join costs more than the barriers): kick and drift on
-    // each thread's rows of the last force pass (elementwise, so the split changes no bit; this
-    // one keeps a thread's particles in its own core's cache), on a rebuild step the list rebuild
-    // (the threads share its row scan), then the force pass.
-    // The container at the new time and its wall candidates can be settled before the drift
-    // (the candidates depend on the list's reference positions, not on the current ones); only
-    // a step that rebuilds the list needs a serial stretch, and a second barrier, in the region.
-    t_ = static_cast<double>(++steps_) * dt;
-    prepare_forces();
-    const ForceBlock block = pick_force_block();
-    bool failed = false;
-#pragma omp parallel num_threads(nt)
-    {
-      const int t = omp_get_thread_num();
-      const auto ut = static_cast<std::size_t>(t);
-      thread_moved_[ut] = first_half(row_split_[ut], row_split_[ut + 1]);
-#pragma omp barrier
-      // The same on every thread, so all of them meet the single or none does.
-      if (std::any_of(thread_moved_.begin(), thread_moved_.end(), [](std::uint8_t m) { return m != 0; })) {
-#pragma omp single
-        sort_if_due();
-        const bool built = nl_.build(p_.x, p_.y, p_.r);  // shared out among the threads
-#pragma omp single
-        {
-          failed = !built;
-          failed ? fail_at_rebuild() : prepare_forces();
-        }  // an implicit barrier
-      }
-      if (!failed) (this->*block)(t);
-    }
-    if (failed) return;
-    gather_thread_results();
-#endif
+    moved = kick_drift<false>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2);
+    if (rotation_) kick_rotation<false>(i0, i1, h, w, tq, iI);
   }
-  // The second half kick with the new forces is deferred to the next step's first pass over the
-  // particles (one sweep of the velocities a step instead of two). Whatever reads velocities
-  // between steps gets them as if kicked: read_state adds the kick on the fly, and a guard step
-  // kicks now.
+  return moved;
+}
+
+/// The next step's first half on this thread's rows, right after its force pass (the data still
+/// in its core's cache, and no barrier between the two): all but the block's boundary particles,
+/// whose forces wait for the spills and whose positions earlier blocks may still be reading.
+bool NativeBackend::first_half_fused(int thread) {
+  const auto ut = static_cast<std::size_t>(thread);
+  std::size_t from = row_split_[ut];
+  bool moved = false;
+  for (const std::int32_t b : boundary_[ut]) {
+    moved |= first_half(from, static_cast<std::size_t>(b), true);
+    from = static_cast<std::size_t>(b) + 1;
+  }
+  return first_half(from, row_split_[ut + 1], true) | moved;
+}
+
+/// After the force pass's barrier and the spills: the boundary particles' first half (a column
+/// or two of the bed per block, mostly consecutive: swept as runs).
+bool NativeBackend::first_half_boundary() {
+  bool moved = false;
+  for (const auto& block : boundary_)
+    for (std::size_t a = 0, e; a < block.size(); a = e) {
+      for (e = a + 1; e < block.size() && block[e] == block[e - 1] + 1;) ++e;
+      moved |= first_half(static_cast<std::size_t>(block[a]), static_cast<std::size_t>(block[e - 1]) + 1, true);
+    }
+  return moved;
+}
+
+/// For the row split just made: each block's particles that are partners of an earlier block's
+/// rows. A row's partners are sorted, so only its tail past the block's end is read.
+void NativeBackend::mark_boundary() {
+  const auto& start = nl_.row_start();
+  const auto& partner = nl_.partner();
+  std::vector<std::uint8_t>& mark = boundary_mark_;
+  mark.assign(p_.size(), 0);
+  for (int u = 0; u + 1 < threads_; ++u) {
+    const auto end = static_cast<std::int32_t>(row_split_[static_cast<std::size_t>(u) + 1]);
+    for (std::size_t i = row_split_[static_cast<std::size_t>(u)]; i < static_cast<std::size_t>(end); ++i)
+      for (std::int32_t k = start[i + 1] - 1; k >= start[i] && partner[static_cast<std::size_t>(k)] >= end; --k)
+        mark[static_cast<std::size_t>(partner[static_cast<std::size_t>(k)])] = 1;
+  }
+  boundary_.resize(static_cast<std::size_t>(threads_));
+  for (int u = 0; u < threads_; ++u) {
+    auto& b = boundary_[static_cast<std::size_t>(u)];
+    b.clear();
+    for (std::size_t i = row_split_[static_cast<std::size_t>(u)]; i < row_split_[static_cast<std::size_t>(u) + 1]; ++i)
+      if (mark[i]) b.push_back(static_cast<std::int32_t>(i));
+  }
+}
+
+/// The second half kick with the new forces is deferred to the next step's first pass over the
+/// particles (one sweep of the velocities a step instead of two). Whatever reads velocities
+/// between steps gets them as if kicked: read_state adds the kick on the fly, and a guard step
+/// kicks now.
+void NativeBackend::end_step() {
   kick_pending_ = true;
   if (steps_ % scene_.native.guard_interval == 0) {
     apply_pending_kick();
     if (auto f = check_guards(p_, nl_, g_, limits_, steps_, id_)) failure_ = f;
   }
+}
+
+void NativeBackend::step() {
+  if (threads_ > 1) return advance_threads(1, {});
+  if (failure_) return;
+  const bool moved = first_half(0, p_.size(), kick_pending_);  // no OpenMP runtime call on one thread
+  kick_pending_ = false;
+  t_ = static_cast<double>(++steps_) * plan_.dt;  // from the step count: no accumulated round-off
+  if (moved) {
+    sort_if_due();
+    if (!nl_.build(p_.x, p_.y, p_.r)) return fail_at_rebuild();
+  }
+  compute_forces();
+  end_step();
+}
+
+void NativeBackend::advance(long steps, const std::function<void()>& after_step) {
+  if (threads_ > 1) return advance_threads(steps, after_step);
+  Backend::advance(steps, after_step);
+}
+
+/// Several threads, one parallel region for all the steps (no fork and join a step). A step:
+/// each thread's first half on its rows of the last force pass, a barrier, on a rebuild step the
+/// list rebuild (the threads share its row scan), the force pass; then, unless it is the last step
+/// or a guard step, the next step's first half fused onto the force pass (see first_half_fused),
+/// a barrier, and one thread's serial tail: the spills, the boundary particles' first half, the
+/// guard, `after_step`, the next step's container. Elementwise sweeps and a fixed row split, so
+/// the same bits as step() after step(); the fused step only saves a barrier and a sweep of cold
+/// data, which is why `after_step` must not read the particles.
+void NativeBackend::advance_threads(long steps, const std::function<void()>& after_step) {
+#ifdef SHAKER_HAVE_OPENMP
+  if (failure_ || steps <= 0) return;
+  t_ = static_cast<double>(++steps_) * plan_.dt;
+  prepare_forces();
+  ForceBlock block = pick_force_block();
+  bool stop = false, drifted = false;  // shared; written in single sections only
+  const long guard = scene_.native.guard_interval;
+  // An exception must not leave the parallel region (that terminates): kept, and rethrown after it.
+  std::exception_ptr error;
+  auto call = [&](const std::function<void()>& f) {
+    if (!f || error) return;
+    try {
+      f();
+    } catch (...) {
+      error = std::current_exception();
+    }
+  };
+#pragma omp parallel num_threads(threads_)
+  {
+    const int t = omp_get_thread_num();
+    const auto ut = static_cast<std::size_t>(t);
+    for (long s = 0; s < steps && !stop; ++s) {
+      if (!drifted) {
+        moved_flags(steps_)[ut] = first_half(row_split_[ut], row_split_[ut + 1], kick_pending_);
+#pragma omp barrier
+      }
+      // The same on every thread, so all of them meet the single or none does.
+      const std::uint8_t* moved = moved_flags(steps_);
+      if (std::any_of(moved, moved + threads_, [](std::uint8_t m) { return m != 0; })) {
+#pragma omp single
+        sort_if_due();
+        const bool built = nl_.build(p_.x, p_.y, p_.r);  // shared out among the threads
+#pragma omp single
+        {
+          if (built) {
+            prepare_forces();
+          } else {
+            fail_at_rebuild();
+            kick_pending_ = false;  // the first half took it
+            call(after_step);
+            stop = true;
+          }
+        }  // an implicit barrier
+        if (stop) break;
+      }
+      (this->*block)(t);
+      const bool fuse = s + 1 < steps && steps_ % guard != 0;  // steps_ changes in the single below only
+      if (fuse) moved_flags(steps_ + 1)[ut] = first_half_fused(t);
+#pragma omp barrier
+#pragma omp single
+      {
+        gather_thread_results();
+        if (fuse) {
+          moved_flags(steps_ + 1)[0] |= static_cast<std::uint8_t>(first_half_boundary());
+          kick_pending_ = false;  // it went into the next step's first half
+        } else {
+          end_step();
+        }
+        drifted = fuse;
+        ahead_ = fuse;
+        call(after_step);
+        ahead_ = false;
+        if (failure_ || error) {
+          stop = true;
+        } else if (s + 1 < steps) {
+          t_ = static_cast<double>(++steps_) * plan_.dt;
+          prepare_forces();
+          block = pick_force_block();  // after_step may have switched the wall-load recording
+        }
+      }  // an implicit barrier
+    }
+  }
+  if (error) std::rethrow_exception(error);  // the particles may be a step ahead: do not go on
+#else
+  (void)steps, (void)after_step;
+#endif
 }
 
 void NativeBackend::apply_pending_kick() {
@@ -435,6 +563,7 @@ void NativeBackend::sort_spatially() {
 }
 
 void NativeBackend::read_state(ParticleState& out) const {
+  if (ahead_) throw std::logic_error("native backend: read_state() called from advance()'s after_step (the particles are already in the next step)");
   // In spawn order, whatever the slots' order.
   const std::size_t n = p_.size();
   const double h = 0.5 * plan_.dt;

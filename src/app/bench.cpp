@@ -42,9 +42,9 @@ int command_bench(const BenchArgs& a) {
   const int n = [&] { ParticleState s; backend->read_state(s); return static_cast<int>(s.size()); }();
 
   // Warm-up: settle for the spec's minimum time, then two shaken cycles.
-  for (long k = 0; k < std::lround(std::max(scene.run.settle.min_time, 0.05) / backend->dt()); ++k) backend->step();
+  backend->advance(std::lround(std::max(scene.run.settle.min_time, 0.05) / backend->dt()));
   backend->start_vibration();
-  for (long k = 0; k < 2 * spc; ++k) backend->step();
+  backend->advance(2 * spc);
   // A run that a guard stopped is not timed: its steps would be no-ops.
   auto stop_if_failed = [&]() {
     if (const NumericalFailure* f = backend->failure())

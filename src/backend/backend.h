@@ -3,6 +3,7 @@
 // one step at a time, and reports state and wall loads in SI. It records wall loads only while an
 // observer asked for them (record_wall_loads(true)), so a scene pays only for what it requests.
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -41,6 +42,17 @@ class Backend {
   virtual void start_vibration() = 0;
   /// Advances one step. Check failure() afterwards.
   virtual void step() = 0;
+  /// Advances `steps` steps, or fewer when one fails, calling `after_step` (when given) after each
+  /// with that step's time(), container(), wall_loads() and contact_count() readable. Not the
+  /// particles: a backend may already have begun the next step's particle update (the native one
+  /// on several threads fuses it into the force pass), so read_state() waits for the return.
+  /// The same numbers as as many step() calls.
+  virtual void advance(long steps, const std::function<void()>& after_step = {}) {
+    for (long k = 0; k < steps && !failure(); ++k) {
+      step();
+      if (after_step) after_step();
+    }
+  }
   virtual const NumericalFailure* failure() const = 0;
 
   virtual void read_state(ParticleState& out) const = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
 
 #include "contact/contact_law.h"
@@ -39,27 +40,41 @@ void MeasureLoop::deliver_frames(long cycle, long step_in_cycle, bool final_fram
 }
 
 void MeasureLoop::run(long cycles, double* contacts, void (*on_cycle)(void*, long), void* user) {
-  const bool any_frames = std::any_of(schedules_.begin(), schedules_.end(), [](auto& s) { return !s.empty(); });
+  // The steps of a cycle before which some observer takes a frame: the backend advances in
+  // stretches between them (several steps a call let it keep its threads busy across steps).
+  std::vector<long> frame_steps;
+  for (const auto& s : schedules_) frame_steps.insert(frame_steps.end(), s.begin(), s.end());
+  std::sort(frame_steps.begin(), frame_steps.end());
+  frame_steps.erase(std::unique(frame_steps.begin(), frame_steps.end()), frame_steps.end());
   const double two_pi = 2 * std::numbers::pi;
   for (long c = 0; c < cycles && !backend_.failure(); ++c) {
-    for (long k = 0; k < spc_ && !backend_.failure(); ++k) {
-      if (any_frames) deliver_frames(c, k, false);
-      backend_.step();
+    long k = 0;  // steps of this cycle done
+    const auto after_step = [&] {
+      ++k;
       if (contacts) *contacts += static_cast<double>(backend_.contact_count());
-      if (observers_.empty()) continue;
+      if (observers_.empty()) return;
       StepSample smp;
       smp.cycle = c;
-      smp.step_in_cycle = k + 1;
+      smp.step_in_cycle = k;
       smp.t = backend_.time();
-      smp.phase = two_pi * static_cast<double>(k + 1) / static_cast<double>(spc_);
+      smp.phase = two_pi * static_cast<double>(k) / static_cast<double>(spc_);
       if (smp.phase >= two_pi) smp.phase -= two_pi;
       smp.container = backend_.container();
       smp.loads = loads_ ? &backend_.wall_loads() : nullptr;
       for (auto& o : observers_) o->on_step(smp);
+    };
+    std::function<void()> hook;
+    if (contacts || !observers_.empty()) hook = after_step;
+    while (k < spc_ && !backend_.failure()) {
+      if (!frame_steps.empty()) deliver_frames(c, k, false);
+      const auto next = std::upper_bound(frame_steps.begin(), frame_steps.end(), k);
+      const long until = next == frame_steps.end() ? spc_ : std::min(*next, spc_);
+      backend_.advance(until - k, hook);
+      if (!hook) k = until;  // no hook counts them (a failed stretch ends the loop anyway)
     }
     if (on_cycle) on_cycle(user, c);
   }
-  if (any_frames && !backend_.failure()) deliver_frames(cycles, 0, true);
+  if (!frame_steps.empty() && !backend_.failure()) deliver_frames(cycles, 0, true);
 }
 
 RunContext make_run_context(const Scene& scene, const Backend& backend, long spc, double settled_height) {

@@ -113,8 +113,7 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
     const long min_steps = std::lround(scene.run.settle.min_time / dt);
     double ke_pp = 0;
     while (settle_steps < settle_max && !failed()) {
-      backend->step();
-      ++settle_steps;
+      backend->advance(std::min(check - settle_steps % check, settle_max - settle_steps), [&] { ++settle_steps; });
       if (settle_steps % check == 0) {
         backend->read_state(state);
         ke_pp = kinetic_energy(state) / std::max(1, n);
@@ -139,9 +138,9 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
   long done = settle_max;
   if (vibrated && !failed()) {
     backend->start_vibration();
-    for (long s = 0; s < warm && !failed(); ++s) {
-      backend->step();
-      if ((s & 1023) == 0) progress.update(done + s);
+    for (long s = 0; s < warm && !failed(); s += 1024) {
+      progress.update(done + s);
+      backend->advance(std::min(1024L, warm - s));
     }
   }
   done += warm;
@@ -155,9 +154,9 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
     loop.run(scene.run.measure_cycles, nullptr,
              [](void* u, long c) { auto* t = static_cast<Tick*>(u); t->p->update(t->done + (c + 1) * t->spc); }, &tick);
   } else {
-    for (long s = 0; s < measure && !failed(); ++s) {
-      backend->step();
-      if ((s & 1023) == 0) progress.update(done + s);
+    for (long s = 0; s < measure && !failed(); s += 1024) {
+      progress.update(done + s);
+      backend->advance(std::min(1024L, measure - s));
     }
   }
   progress.finish();

@@ -54,6 +54,15 @@ TEST(NativeBlowUp, StiffnessTimesAThousandPastTheCheckStopsWithAGuard) {
     const long stopped_at = b->steps_taken();
     b->step();
     EXPECT_EQ(b->steps_taken(), stopped_at) << "a failed backend must not step on";
+    // advance() (on two threads one parallel region for all its steps) stops at the same step.
+    auto a = find_backend("native", "backend").create(s, threads);
+    long calls = 0;
+    a->advance(20000, [&] { ++calls; });
+    ASSERT_NE(a->failure(), nullptr);
+    EXPECT_EQ(a->failure()->kind, b->failure()->kind);
+    EXPECT_EQ(a->failure()->step, b->failure()->step);
+    EXPECT_EQ(a->steps_taken(), stopped_at);
+    EXPECT_EQ(calls, stopped_at) << "after_step is called after the failed step too, then no more";
   }
 }
 

@@ -3,6 +3,8 @@
 // physics as one thread up to the order of the additions.
 
 #include <cmath>
+#include <stdexcept>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -35,6 +37,67 @@ TEST(NativeThreads, TwoThreadsGiveBitwiseIdenticalRuns) {
   EXPECT_EQ(sa.vy, sb.vy);
   EXPECT_EQ(sa.omega, sb.omega);
   for (int w = 0; w < 3; ++w) EXPECT_EQ(a->wall_loads().wall[w].fy, b->wall_loads().wall[w].fy);
+}
+
+/// What an after_step sees of one step: time, contacts and the wall loads.
+struct StepRecord {
+  double t, floor_fy, left_fy;
+  long contacts;
+  bool operator==(const StepRecord&) const = default;
+};
+
+StepRecord record(const Backend& b) {
+  return {b.time(), b.wall_loads().wall[0].fy, b.wall_loads().wall[1].fy, b.contact_count()};
+}
+
+TEST(NativeThreads, AdvanceGivesTheBitsOfStepByStepAndTheSameStepsToItsCallback) {
+  // advance() on several threads keeps one parallel region over its steps and fuses each step's
+  // first half into the force pass before it; step() runs one step per region. Stretches of
+  // uneven length (a stretch's last step is not fused), rebuilds, re-sorts and guard steps
+  // (every 50 steps, not fused either) inside them.
+  nlohmann::json j = test::small_shaken_bed(400, 20);
+  j["native"] = {{"guard_interval", 50}, {"sort_interval", 2}};
+  const Scene s = parse_scene(j);
+  for (int threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    auto stepped = create_native_backend(s, threads), advanced = create_native_backend(s, threads);
+    for (long k = 0; k < 15000; ++k) stepped->step();
+    advanced->advance(15000);
+    stepped->start_vibration(), advanced->start_vibration();
+    stepped->record_wall_loads(true), advanced->record_wall_loads(true);
+    std::vector<StepRecord> by_step, by_advance;
+    const long rebuilds = advanced->neighbour_rebuilds();
+    const long sorts = advanced->active()["spatial_sort"]["sorts"].get<long>();
+    for (long stretch : {1L, 2L, 7L, 50L, 333L, 4000L}) {
+      for (long k = 0; k < stretch; ++k) {
+        stepped->step();
+        by_step.push_back(record(*stepped));
+      }
+      advanced->advance(stretch, [&] { by_advance.push_back(record(*advanced)); });
+      ASSERT_EQ(advanced->steps_taken(), stepped->steps_taken());
+      ParticleState a, b;
+      stepped->read_state(a);
+      advanced->read_state(b);
+      ASSERT_EQ(a.x, b.x) << "after a stretch of " << stretch;
+      ASSERT_EQ(a.vy, b.vy);
+      ASSERT_EQ(a.omega, b.omega);
+    }
+    EXPECT_EQ(by_step, by_advance);
+    EXPECT_GE(advanced->neighbour_rebuilds() - rebuilds, 4) << "the stretches should hold rebuilds";
+    EXPECT_GE(advanced->active()["spatial_sort"]["sorts"].get<long>() - sorts, 2) << "and re-sorts";
+    EXPECT_GT(by_advance.back().contacts, 0);
+  }
+}
+
+TEST(NativeThreads, AdvancesCallbackCannotReadTheParticlesAndItsExceptionComesOut) {
+  const Scene s = parse_scene(test::small_shaken_bed(100, 10));
+  auto b = create_native_backend(s, 2);
+  ParticleState st;
+  EXPECT_THROW(b->advance(10, [&] { b->read_state(st); }), std::logic_error);
+  auto c = create_native_backend(s, 2);
+  long calls = 0;
+  EXPECT_THROW(c->advance(10, [&] { if (++calls == 3) throw std::runtime_error("observer failed"); }), std::runtime_error);
+  EXPECT_EQ(calls, 3) << "no call after the one that threw";
 }
 
 Scene compressed_lattice();
