@@ -73,12 +73,9 @@ TEST(StabilityVerdict, AFailedClosureIsFlaggedNotSilent) {
 TEST(StabilitySpec, RejectsUnknownKeysAndDuplicateNamesNamingThePath) {
   nlohmann::json base = {{"particles", {{"count", 4}}}};
   nlohmann::json bad = {{"base", base}, {"cases", {{{"name", "a"}, {"axis", "x"}, {"value", "1"}, {"backend", "native"}, {"colour", 1}}}}};
-  try {
-    parse_stability_spec(bad);
-    FAIL();
-  } catch (const SpecError& e) {
-    EXPECT_EQ(e.path(), "/cases/0/colour");
-  }
+  const auto e = test::spec_error_of([&] { parse_stability_spec(bad); });
+  ASSERT_TRUE(e) << "an unknown case key accepted";
+  EXPECT_EQ(e->path(), "/cases/0/colour");
   nlohmann::json c = {{"name", "a"}, {"axis", "x"}, {"value", "1"}, {"backend", "native"}};
   nlohmann::json dup = {{"base", base}, {"cases", {c, c}}};
   EXPECT_THROW(parse_stability_spec(dup), SpecError);
@@ -149,13 +146,10 @@ TEST(StabilitySpec, ReplicatesDefaultFromTheTopLevelAndAreRangeChecked) {
   EXPECT_EQ(s.cases[1].replicates, 1);
   EXPECT_EQ(replicate_spec(s.cases[0].spec, 2)["seed"], 9);
   j["cases"][1]["replicates"] = 0;
-  try {
-    parse_stability_spec(j);
-    FAIL() << "replicates 0 accepted";
-  } catch (const SpecError& e) {
-    EXPECT_EQ(e.path(), "/cases/1/replicates");
-    EXPECT_NE(std::string(e.what()).find("[1, 20]"), std::string::npos);
-  }
+  const auto e = test::spec_error_of([&] { parse_stability_spec(j); });
+  ASSERT_TRUE(e) << "replicates 0 accepted";
+  EXPECT_EQ(e->path(), "/cases/1/replicates");
+  EXPECT_NE(std::string(e->what()).find("[1, 20]"), std::string::npos);
 }
 
 TEST(StabilitySpec, HalfStepHalvesNativeDtAndDoublesBox2DSteps) {

@@ -26,13 +26,10 @@ TEST(Box2DStepGuard, RefusesAStepAbove25MicrosecondsNamingStepsPerCycle) {
   nlohmann::json spec = small_bed();
   spec["box2d"] = {{"steps_per_cycle", 1000}};  // 50 us at 20 Hz
   Scene s = parse_scene(spec);
-  try {
-    box2d::plan_box2d(s);
-    FAIL() << "not refused";
-  } catch (const SpecError& e) {
-    EXPECT_EQ(e.path(), "/box2d/steps_per_cycle");
-    EXPECT_NE(std::string(e.what()).find("steps_per_cycle >= 2000"), std::string::npos) << e.what();
-  }
+  const auto e = test::spec_error_of([&] { box2d::plan_box2d(s); });
+  ASSERT_TRUE(e) << "not refused";
+  EXPECT_EQ(e->path(), "/box2d/steps_per_cycle");
+  EXPECT_NE(std::string(e->what()).find("steps_per_cycle >= 2000"), std::string::npos) << e->what();
   s.allow_unstable = true;
   EXPECT_NO_THROW(box2d::plan_box2d(s));
 }
@@ -50,14 +47,11 @@ TEST(Box2DThresholdGuard, AThresholdBelowTheMicroBounceBoundIsRefusedNamingTheBo
   }
   spec["box2d"] = {{"restitution_threshold", 0.0}};
   Scene s = parse_scene(spec);
-  try {
-    box2d::plan_box2d(s);
-    FAIL() << "not refused";
-  } catch (const SpecError& e) {
-    EXPECT_EQ(e.path(), "/box2d/restitution_threshold");
-    // g dt / (1 - e) at 2000 steps per cycle, 20 Hz: 9.81 * 2.5e-5 / 0.02 = 0.0123 m/s
-    EXPECT_NE(std::string(e.what()).find("allowed: restitution_threshold >= 0.0122"), std::string::npos) << e.what();
-  }
+  const auto e = test::spec_error_of([&] { box2d::plan_box2d(s); });
+  ASSERT_TRUE(e) << "not refused";
+  EXPECT_EQ(e->path(), "/box2d/restitution_threshold");
+  // g dt / (1 - e) at 2000 steps per cycle, 20 Hz: 9.81 * 2.5e-5 / 0.02 = 0.0123 m/s
+  EXPECT_NE(std::string(e->what()).find("allowed: restitution_threshold >= 0.0122"), std::string::npos) << e->what();
   s.allow_unstable = true;
   EXPECT_NO_THROW(box2d::plan_box2d(s));
   spec["box2d"] = {{"restitution_threshold", 0.02}};  // above the bound: accepted

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "run/sweep.h"
+#include "support/test_support.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -95,12 +96,9 @@ TEST(Sweep, IdsAreUnique) {
 TEST(Sweep, EmptyAxisAndBadRangeNameTheField) {
   json s = base();
   s["sweep"] = {{"vibration.amplitude_over_d", json::array()}};
-  try {
-    expand_sweep(s, "");
-    FAIL() << "empty axis accepted";
-  } catch (const SpecError& e) {
-    EXPECT_NE(std::string(e.what()).find("amplitude_over_d"), std::string::npos) << e.what();
-  }
+  const auto e = test::spec_error_of([&] { expand_sweep(s, ""); });
+  ASSERT_TRUE(e) << "empty axis accepted";
+  EXPECT_NE(std::string(e->what()).find("amplitude_over_d"), std::string::npos) << e->what();
   s["sweep"] = {{"vibration.amplitude_over_d", {{"from", 1}, {"to", 0}, {"step", 0.5}}}};
   EXPECT_THROW(expand_sweep(s, ""), SpecError);
 }

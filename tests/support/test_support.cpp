@@ -65,4 +65,13 @@ std::string read_text(const std::filesystem::path& file) {
   return s.str();
 }
 
+std::optional<SpecError> spec_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const SpecError& e) {
+    return e;
+  }
+  return std::nullopt;
+}
+
 }  // namespace shaker::test

@@ -2,11 +2,15 @@
 // Shared helpers for the tests: running the shaker executable, temporary directories, small scenes.
 
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "util/spec_error.h"
 
 namespace shaker::test {
 
@@ -41,5 +45,8 @@ std::filesystem::path source_dir();
 /// Every scene spec a file in experiments/ holds: the points of a run spec (sweeps expanded), or the
 /// cases of the stability spec (base + case overrides), each with a label for messages.
 std::vector<std::pair<std::string, nlohmann::json>> experiment_scene_specs(const std::filesystem::path& file);
+
+/// The SpecError that `f` throws, or nothing when it returns (for a refusal's path and message).
+std::optional<SpecError> spec_error_of(const std::function<void()>& f);
 
 }  // namespace shaker::test
