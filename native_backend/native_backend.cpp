@@ -371,8 +371,8 @@ bool NativeBackend::first_half_fused(int thread) {
   const auto ut = static_cast<std::size_t>(thread);
   std::size_t from = row_split_[ut];
   bool moved = false;
-  for (const std::int32_t b : boundary_[ut]) {
-    moved |= first_half(from, static_cast<std::size_t>(b), true);
+  for (const std::int32_t b : boundary_[ut]) {  // mostly consecutive: skip the empty gaps
+    if (static_cast<std::size_t>(b) > from) moved |= first_half(from, static_cast<std::size_t>(b), true);
     from = static_cast<std::size_t>(b) + 1;
   }
   return first_half(from, row_split_[ut + 1], true) | moved;

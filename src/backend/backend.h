@@ -46,7 +46,7 @@ class Backend {
   /// with that step's time(), container(), wall_loads() and contact_count() readable. Not the
   /// particles: a backend may already have begun the next step's particle update (the native one
   /// on several threads fuses it into the force pass), so read_state() waits for the return.
-  /// The same numbers as as many step() calls.
+  /// The same numbers as calling step() `steps` times.
   virtual void advance(long steps, const std::function<void()>& after_step = {}) {
     for (long k = 0; k < steps && !failure(); ++k) {
       step();
