@@ -1,11 +1,13 @@
 #pragma once
 // The force pass of one step, in two parts that each thread runs on its own block of rows:
 // particle pairs from the neighbour list, then the walls of the block's particles. A thread writes
-// the forces of its own rows only; a pair whose partner lies in a later block is spilled (see
-// Spill) and added after the force pass's barrier, in thread order (NativeBackend::apply_spills): no
-// atomics, no full-size per-thread buffers, the same bits for a given thread count. Instantiated once per
-// (normal role, tangential role, clamp, wall-load recording) combination; the choice is made once
-// per step outside the loops (see NativeBackend::pick_force_block).
+// the forces of its own particles only, and adds every contribution to one of them in the order
+// one thread would: first the pairs of earlier blocks' rows that reach into its block (computed
+// again, see earlier_rows_forces), then its own rows. So the forces, and everything after them,
+// have the same bits for any thread count and any split of the rows: no atomics, no per-thread
+// force buffers, nothing summed across threads. Instantiated once per (normal role, tangential
+// role, clamp, wall-load recording) combination; the choice is made once per step outside the
+// loops (see NativeBackend::pick_force_block).
 
 #include <climits>
 #include <cstdint>
@@ -45,17 +47,39 @@ struct ForceBuffer {
   double* tq;
 };
 
-/// The partner's share of the pairs of one thread's block whose partner j lies beyond the block
-/// (j >= own_end): force (-Fx, -Fy) and torque on j, in the order the block met them.
-struct Spill {
-  std::vector<std::int32_t> j;
-  std::vector<double> fx, fy, tq;
-  std::size_t size = 0;
-  void reserve(std::size_t n) {
-    if (j.size() >= n) return;
-    j.resize(n);
-    for (auto* v : {&fx, &fy, &tq}) v->resize(n);
+/// Wall loads summed as the contacts come (one thread: in candidate order).
+struct WallLoadSum {
+  WallLoads& loads;
+  void add(int wall, double fx, double fy, bool onset) {
+    WallLoad& l = loads.wall[wall];
+    l.fx += fx, l.fy += fy;
+    ++l.contacts;
+    l.onsets += onset;
   }
+};
+
+/// One thread's wall contacts in candidate order, summed after the force pass in thread order:
+/// the same additions in the same order as one thread's WallLoadSum, whatever the split.
+struct WallLoadLog {
+  std::vector<std::uint8_t> wall, onset;
+  std::vector<double> fx, fy;
+  void clear() { wall.clear(), onset.clear(), fx.clear(), fy.clear(); }
+  void add(int w, double cfx, double cfy, bool on) {
+    wall.push_back(static_cast<std::uint8_t>(w)), onset.push_back(on), fx.push_back(cfx), fy.push_back(cfy);
+  }
+  void add_to(WallLoads& loads) const {
+    WallLoadSum sum{loads};
+    for (std::size_t e = 0; e < wall.size(); ++e) sum.add(wall[e], fx[e], fy[e], onset[e] != 0);
+  }
+};
+
+/// Where a block's pair pass keeps the spring elongations of its entries (the list's own array,
+/// or a copy of a segment of it: entry `xi_base` at xi[0]), and the first particle whose force it
+/// must not write (a later block's: its own thread adds that share, see earlier_rows_forces).
+struct PairTarget {
+  double* xi;
+  std::int32_t xi_base;
+  std::int32_t own_end;
 };
 
 template <TangentialRole T>
@@ -74,8 +98,8 @@ struct TouchingPairs {
 };
 
 /// Pass (1) of pair_forces: the entries [k0, k1) whose pair overlaps (distance^2 < rs2, the
-/// list's (r_i + r_j)^2), compacted into hit (entry),
-/// hit_i, hit_j; a separated pair's spring is dropped (xi *= 0 or 1, exact: not a branch).
+/// list's (r_i + r_j)^2), compacted into hit (entry - k0), hit_i, hit_j; a separated pair's
+/// spring is dropped (xi *= 0 or 1, exact: not a branch). xi holds the entries from k0 on.
 /// Returns the number of touching entries. With AVX-512, eight entries per instruction (gathers,
 /// a mask compare, compress stores); the same comparisons and products as the scalar loop, so the
 /// two give the same bits.
@@ -117,109 +141,48 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
     // Compress in a register and store all eight lanes (the scratch has 8 spare slots; lanes past
     // the touching ones are overwritten next): a compress straight to memory is much slower on Zen 4.
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit + hits),
-                        _mm256_maskz_compress_epi32(touch, _mm256_add_epi32(_mm256_set1_epi32(k), lane)));
+                        _mm256_maskz_compress_epi32(touch, _mm256_add_epi32(_mm256_set1_epi32(k - k0), lane)));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit_i + hits), _mm256_maskz_compress_epi32(touch, vi));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit_j + hits), _mm256_maskz_compress_epi32(touch, vj));
     hits += static_cast<std::size_t>(__builtin_popcount(touch));
     if constexpr (kHistory)
-      _mm512_storeu_pd(xi + k, _mm512_mul_pd(_mm512_loadu_pd(xi + k), _mm512_maskz_mov_pd(touch, one)));
+      _mm512_storeu_pd(xi + (k - k0), _mm512_mul_pd(_mm512_loadu_pd(xi + (k - k0)), _mm512_maskz_mov_pd(touch, one)));
   }
 #endif
   for (; k < k1; ++k) {
     const std::int32_t i = owner[k], j = partner[k];
     const double dx = x[i] - x[j], dy = y[i] - y[j];
     const bool touch = dx * dx + dy * dy < rs2[k];
-    hit[hits] = k, hit_i[hits] = i, hit_j[hits] = j;
+    hit[hits] = k - k0, hit_i[hits] = i, hit_j[hits] = j;
     hits += touch;
-    if constexpr (kHistory) xi[k] *= static_cast<double>(touch);
+    if constexpr (kHistory) xi[k - k0] *= static_cast<double>(touch);
   }
   return hits;
 }
 
-/// Pass (3) of pair_forces: the forces of the `hits` touching pairs added in row order, the new
-/// spring elongations stored. A row's own forces are summed apart and added once, after its last
-/// touching pair (hit_i[hits] is the sentinel -1). With kSpill, partners j >= own_end go to
-/// `spill`; without, that branch is not compiled (the one-thread pass keeps its pointers in
-/// registers).
-template <bool kHistory, bool kTorque, bool kSpill>
-inline void accumulate_pairs(const TouchingPairs& tp, std::size_t hits, std::int32_t own_end, double* __restrict xi,
-                             double* __restrict fx, double* __restrict fy, double* __restrict tq, Spill* spill) {
-  const std::int32_t* __restrict hit = tp.entry.data();
-  const std::int32_t* __restrict hit_i = tp.i.data();
-  const std::int32_t* __restrict hit_j = tp.j.data();
-  const double* __restrict cfx = tp.fx.data();
-  const double* __restrict cfy = tp.fy.data();
-  const double* __restrict ti = tp.tq_i.data();
-  const double* __restrict tj = tp.tq_j.data();
-  const double* __restrict xin = tp.xi.data();
-  double fxi = 0, fyi = 0, tqi = 0;
-  for (std::size_t h = 0; h < hits; ++h) {
-    const std::int32_t i = hit_i[h], j = hit_j[h];
-    if constexpr (kHistory) xi[hit[h]] = xin[h];
-    fxi += cfx[h], fyi += cfy[h];
-    if (!kSpill || j < own_end) {
-      fx[j] -= cfx[h], fy[j] -= cfy[h];
-      if constexpr (kTorque) tq[j] -= tj[h];
-    } else {
-      const std::size_t u = spill->size++;
-      spill->j[u] = j, spill->fx[u] = -cfx[h], spill->fy[u] = -cfy[h], spill->tq[u] = kTorque ? -tj[h] : 0.0;
-    }
-    if constexpr (kTorque) tqi -= ti[h];
-    const bool last = hit_i[h + 1] != i;
-    fx[i] += last ? fxi : 0.0, fy[i] += last ? fyi : 0.0;  // + 0.0 is exact
-    fxi = last ? 0.0 : fxi, fyi = last ? 0.0 : fyi;
-    if constexpr (kTorque) {
-      tq[i] += last ? tqi : 0.0;
-      tqi = last ? 0.0 : tqi;
-    }
-  }
-}
-
-/// Pair forces of rows [i0, i1) of the half list, accumulated into `out` (for both partners).
-/// Returns the number of touching pairs.
-///
-/// Three passes. (1) A branch-free overlap test of every listed entry, one flat loop over the
-/// entries of the block, which compacts the touching ones: a shaken bed touches a sixth of its
-/// listed pairs and which ones changes from step to step, so a branch per entry, or an inner loop
-/// per row (2-3 entries, varying), is mispredicted at almost every row. (2) The force of each
-/// touching pair, independent of the others: no store that a later pair reads, so the compiler
-/// vectorises it (gathers; sqrt and division are correctly rounded in a vector lane as in a
-/// scalar). (3) The accumulation, in the order of a loop over rows: the same additions in the
-/// same order as one fused loop, so the split changes no bit.
-///
-/// With a `spill`, partners j >= i1 are not written but appended to it (a thread's block of rows).
+/// Pass (2) of pair_forces: the force of each of the `hits` touching pairs, independent of the
+/// others: no store that a later pair reads, so the compiler vectorises it (gathers; sqrt and
+/// division are correctly rounded in a vector lane as in a scalar). xi[hit[h]] is a pair's spring
+/// before the step; its new elongation goes to tp.xi.
 template <NormalRole N, TangentialRole T, bool Clamp>
-long pair_forces(const ParticleArrays& p, NeighbourList& nl, const PairLaw& pp, double dt, std::size_t i0,
-                 std::size_t i1, ForceBuffer out, TouchingPairs& touching_pairs, Spill* spill = nullptr) {
+inline void touching_pair_forces(const ParticleArrays& p, const PairLaw& pp, double dt, const double* __restrict xi,
+                                 TouchingPairs& tp, std::size_t hits) {
   constexpr bool kHistory = kKeepsHistory<T>;
   constexpr bool kTorque = T != TangentialRole::None;
-  double* __restrict fx = out.fx;
-  double* __restrict fy = out.fy;
-  double* __restrict tq = out.tq;
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict vx = p.vx.data();
   const double* __restrict vy = p.vy.data();
   const double* __restrict w = p.w.data();
   const double* __restrict r = p.r.data();
-  const std::int32_t* __restrict owner = nl.owner().data();
-  const std::int32_t* __restrict partner = nl.partner().data();
-  double* __restrict xi = kHistory ? nl.history().data() : nullptr;
-
-  const std::int32_t k0 = nl.row_start()[i0], k1 = nl.row_start()[i1];
-  touching_pairs.reserve(static_cast<std::size_t>(k1 - k0) + 8);  // the row sentinel; 8 lanes of a vector store
-  std::int32_t* __restrict hit = touching_pairs.entry.data();
-  std::int32_t* __restrict hit_i = touching_pairs.i.data();
-  std::int32_t* __restrict hit_j = touching_pairs.j.data();
-  const std::size_t hits =
-      touching_entries<kHistory>(x, y, nl.touch_distance2().data(), owner, partner, xi, k0, k1, hit, hit_i, hit_j);
-  hit_i[hits] = -1;  // no row: the last touching pair ends its row
-
-  double* __restrict cfx = touching_pairs.fx.data();
-  double* __restrict cfy = touching_pairs.fy.data();
-  double* __restrict ti = touching_pairs.tq_i.data();
-  double* __restrict tj = touching_pairs.tq_j.data();
-  double* __restrict xin = touching_pairs.xi.data();
+  const std::int32_t* __restrict hit = tp.entry.data();
+  const std::int32_t* __restrict hit_i = tp.i.data();
+  const std::int32_t* __restrict hit_j = tp.j.data();
+  double* __restrict cfx = tp.fx.data();
+  double* __restrict cfy = tp.fy.data();
+  double* __restrict ti = tp.tq_i.data();
+  double* __restrict tj = tp.tq_j.data();
+  double* __restrict xin = tp.xi.data();
 #pragma omp simd
   for (std::size_t h = 0; h < hits; ++h) {
     const std::int32_t k = hit[h], i = hit_i[h], j = hit_j[h];
@@ -239,23 +202,120 @@ long pair_forces(const ParticleArrays& p, NeighbourList& nl, const PairLaw& pp, 
     }
     cfx[h] = fn * nx - ft * ny, cfy[h] = fn * ny + ft * nx;
   }
+}
 
-  if (spill) {
-    spill->reserve(hits), spill->size = 0;
-    accumulate_pairs<kHistory, kTorque, true>(touching_pairs, hits, static_cast<std::int32_t>(i1), xi, fx, fy, tq, spill);
-  } else {
-    accumulate_pairs<kHistory, kTorque, false>(touching_pairs, hits, INT32_MAX, xi, fx, fy, tq, nullptr);
+/// Pass (3) of pair_forces: the forces of the `hits` touching pairs added in row order, the new
+/// spring elongations stored (xi[hit[h]]). A row's own forces are summed apart and added once,
+/// after its last touching pair (hit_i[hits] is the sentinel -1). With kBounded, a partner
+/// j >= own_end (a later block's particle) is not written; without, that branch is not compiled
+/// (the one-thread pass keeps its pointers in registers).
+template <bool kHistory, bool kTorque, bool kBounded>
+inline void accumulate_pairs(const TouchingPairs& tp, std::size_t hits, std::int32_t own_end, double* __restrict xi,
+                             double* __restrict fx, double* __restrict fy, double* __restrict tq) {
+  const std::int32_t* __restrict hit = tp.entry.data();
+  const std::int32_t* __restrict hit_i = tp.i.data();
+  const std::int32_t* __restrict hit_j = tp.j.data();
+  const double* __restrict cfx = tp.fx.data();
+  const double* __restrict cfy = tp.fy.data();
+  const double* __restrict ti = tp.tq_i.data();
+  const double* __restrict tj = tp.tq_j.data();
+  const double* __restrict xin = tp.xi.data();
+  double fxi = 0, fyi = 0, tqi = 0;
+  for (std::size_t h = 0; h < hits; ++h) {
+    const std::int32_t i = hit_i[h], j = hit_j[h];
+    if constexpr (kHistory) xi[hit[h]] = xin[h];
+    fxi += cfx[h], fyi += cfy[h];
+    if (!kBounded || j < own_end) {
+      fx[j] -= cfx[h], fy[j] -= cfy[h];
+      if constexpr (kTorque) tq[j] -= tj[h];
+    }
+    if constexpr (kTorque) tqi -= ti[h];
+    const bool last = hit_i[h + 1] != i;
+    fx[i] += last ? fxi : 0.0, fy[i] += last ? fyi : 0.0;  // + 0.0 is exact
+    fxi = last ? 0.0 : fxi, fyi = last ? 0.0 : fyi;
+    if constexpr (kTorque) {
+      tq[i] += last ? tqi : 0.0;
+      tqi = last ? 0.0 : tqi;
+    }
   }
+}
+
+/// Pair forces of rows [i0, i1) of the half list, accumulated into `out` (for both partners,
+/// up to target.own_end). Returns the number of touching pairs.
+///
+/// Three passes. (1) A branch-free overlap test of every listed entry, one flat loop over the
+/// entries of the block, which compacts the touching ones: a shaken bed touches a sixth of its
+/// listed pairs and which ones changes from step to step, so a branch per entry, or an inner loop
+/// per row (2-3 entries, varying), is mispredicted at almost every row. (2) The force of each
+/// touching pair, independent of the others (vectorised). (3) The accumulation, in the order of a
+/// loop over rows: the same additions in the same order as one fused loop, so the split changes
+/// no bit.
+template <NormalRole N, TangentialRole T, bool Clamp, bool kBounded = false>
+long pair_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw& pp, double dt, std::size_t i0,
+                 std::size_t i1, ForceBuffer out, TouchingPairs& touching_pairs, PairTarget target) {
+  constexpr bool kHistory = kKeepsHistory<T>;
+  constexpr bool kTorque = T != TangentialRole::None;
+  const std::int32_t k0 = nl.row_start()[i0], k1 = nl.row_start()[i1];
+  double* __restrict xi = kHistory ? target.xi + (k0 - target.xi_base) : nullptr;  // entry k0 at xi[0]
+  touching_pairs.reserve(static_cast<std::size_t>(k1 - k0) + 8);  // the row sentinel; 8 lanes of a vector store
+  const std::size_t hits =
+      touching_entries<kHistory>(p.x.data(), p.y.data(), nl.touch_distance2().data(), nl.owner().data(),
+                                 nl.partner().data(), xi, k0, k1, touching_pairs.entry.data(), touching_pairs.i.data(),
+                                 touching_pairs.j.data());
+  touching_pairs.i[hits] = -1;  // no row: the last touching pair ends its row
+  touching_pair_forces<N, T, Clamp>(p, pp, dt, xi, touching_pairs, hits);
+  accumulate_pairs<kHistory, kTorque, kBounded>(touching_pairs, hits, target.own_end, xi, out.fx, out.fy, out.tq);
   return static_cast<long>(hits);
+}
+
+/// The share of the particles [r0, r1) in the pairs of the earlier rows [l0, r0) (other blocks')
+/// that reach into them: the same touch test and pair force as those rows' own pass (the same
+/// bits), subtracted from the partners in row order. Run before the block's own rows, this gives
+/// each particle its contributions in the order one thread adds them. Reads only the rows with a
+/// partner in [r0, r1) and those partners, and writes no spring (the rows' own thread does).
+template <NormalRole N, TangentialRole T, bool Clamp>
+void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw& pp, double dt, std::size_t l0,
+                         std::size_t r0, std::size_t r1, ForceBuffer out, TouchingPairs& tp) {
+  constexpr bool kHistory = kKeepsHistory<T>;
+  constexpr bool kTorque = T != TangentialRole::None;
+  const std::int32_t* start = nl.row_start().data();
+  const std::int32_t* partner = nl.partner().data();
+  const double* x = p.x.data();
+  const double* y = p.y.data();
+  const double* rs2 = nl.touch_distance2().data();
+  const auto lo = static_cast<std::int32_t>(r0), hi = static_cast<std::int32_t>(r1);
+  tp.reserve(static_cast<std::size_t>(start[r0] - start[l0]) + 8);
+  std::size_t hits = 0;
+  for (std::size_t i = l0; i < r0; ++i) {
+    std::int32_t k = start[i + 1];
+    while (k > start[i] && partner[k - 1] >= lo) --k;  // partners are sorted: the row's tail
+    for (; k < start[i + 1] && partner[k] < hi; ++k) {
+      const std::int32_t j = partner[k];
+      const double dx = x[i] - x[j], dy = y[i] - y[j];
+      if (dx * dx + dy * dy < rs2[k]) {
+        tp.entry[hits] = k, tp.i[hits] = static_cast<std::int32_t>(i), tp.j[hits] = j;
+        ++hits;
+      }
+    }
+  }
+  // The springs before the step, read from the list (absolute entries): their rows' thread writes
+  // its new ones elsewhere until the force pass ends (see NativeBackend::force_block).
+  const double* xi = kHistory ? nl.history().data() : nullptr;
+  touching_pair_forces<N, T, Clamp>(p, pp, dt, xi, tp, hits);
+  for (std::size_t h = 0; h < hits; ++h) {
+    const auto j = static_cast<std::size_t>(tp.j[h]);
+    out.fx[j] -= tp.fx[h], out.fy[j] -= tp.fy[h];
+    if constexpr (kTorque) out.tq[j] -= tp.tq_j[h];
+  }
 }
 
 /// Wall forces of the wall candidates idx[c0, c1) (see WallCandidates), added to the particle
 /// arrays' forces. The wall's velocity enters the relative velocity (side-wall friction is what
-/// drives the convection). Returns the number of particle-wall contacts; `loads` gets this
-/// block's share when Record.
-template <NormalRole N, TangentialRole T, bool Clamp, bool Record>
+/// drives the convection). Returns the number of particle-wall contacts; `loads` (a WallLoadSum
+/// or WallLoadLog) gets each contact in candidate order when Record.
+template <NormalRole N, TangentialRole T, bool Clamp, bool Record, class Loads>
 long wall_forces(ParticleArrays& p, const PairLaw& pw, const WallGeometry& g, WallContacts& wc, double dt,
-                 const std::int32_t* idx, std::size_t c0, std::size_t c1, WallLoads& loads) {
+                 const std::int32_t* idx, std::size_t c0, std::size_t c1, Loads& loads) {
   constexpr bool kHistory = kKeepsHistory<T>;
   constexpr bool kTorque = T != TangentialRole::None;
   const double* __restrict x = p.x.data();
@@ -298,12 +358,7 @@ long wall_forces(ParticleArrays& p, const PairLaw& pw, const WallGeometry& g, Wa
         const double cfx = fn * nx - ft * ny, cfy = fn * ny + ft * nx;
         p.fx[i] += cfx, p.fy[i] += cfy;
         if constexpr (kTorque) p.tq[i] -= r[i] * ft;
-        if constexpr (Record) {
-          WallLoad& l = loads.wall[wall];
-          l.fx += cfx, l.fy += cfy;
-          ++l.contacts;
-          if (!(wc.touching[i] & (1u << wall))) ++l.onsets;
-        }
+        if constexpr (Record) loads.add(wall, cfx, cfy, !(wc.touching[i] & (1u << wall)));
       }
     }
     if constexpr (kHistory) {

@@ -60,7 +60,8 @@ class NativeBackend final : public Backend {
   void compute_forces();
   void prepare_forces();
   void gather_thread_results();
-  void apply_spills();
+  void split_rows();
+  bool rebalance_due();
   void sort_if_due();
   void fail_at_rebuild();
   void sort_spatially();
@@ -93,8 +94,7 @@ class NativeBackend final : public Backend {
   bool record_ = false;
   bool kick_pending_ = false;   ///< the last step's second half kick is still to be applied (see step)
   int threads_ = 1;
-  std::vector<Spill> spills_;                  ///< per-thread pairs aimed at later blocks (threads > 1)
-  std::vector<WallLoads> thread_loads_;
+  std::vector<WallLoadLog> thread_loads_;      ///< per thread (threads > 1), summed in thread order
   std::vector<long> thread_contacts_;
   /// Per thread, whether its first half moved a particle past skin/2: two sets, by the parity of
   /// the step the first half belongs to. A thread fusing the next step's first half writes while
@@ -104,10 +104,28 @@ class NativeBackend final : public Backend {
   std::vector<std::uint8_t> boundary_mark_;  ///< mark_boundary's per-particle flags
   std::vector<TouchingPairs> touching_;        ///< per-thread scratch of the pair pass
   std::vector<std::size_t> row_split_;
-  /// Per thread, its block's particles that are partners of an earlier block's rows (ascending):
-  /// the earlier blocks' threads read their positions and velocities in the force pass, and their
-  /// forces are complete only once the spills are added, so a fused first half leaves them out.
+  /// Per thread, the first of the earlier rows whose pairs reach into its block (row_split_[t]
+  /// when none): it adds their share to its particles itself (earlier_rows_forces).
+  std::vector<std::size_t> earlier_from_;
+  /// Per thread, the first of its rows that a later thread reads for earlier_rows_forces: their
+  /// new springs go to deferred_xi_ during the force pass (the later thread reads the old ones) and
+  /// into the list after its barrier.
+  std::vector<std::size_t> deferred_from_;
+  std::vector<std::vector<double>> deferred_xi_;
+  /// Per thread, its block's particles that another thread reads in the force pass (partners of
+  /// an earlier block's rows, rows with a partner in a later block), ascending: a fused first half
+  /// leaves them out, and they are swept after the barrier.
   std::vector<std::vector<std::int32_t>> boundary_;
+  /// Measured balance (threads > 1): each thread's share of the list entries, and its busy time
+  /// and entries over the current window. The split follows the threads' speed; the bits do not
+  /// depend on it.
+  struct alignas(64) ThreadClock {
+    double busy_s = 0, entries = 0;
+  };
+  std::vector<double> share_;
+  std::vector<ThreadClock> clock_;
+  long window_steps_ = 0;
+  long resplits_ = 0;
   bool ahead_ = false;                         ///< inside advance: the particles are already in the next step
   long split_build_ = -1;                      ///< NeighbourList::rebuilds() the row split was made for
   std::vector<std::int32_t> id_;               ///< spawn id of each slot (the arrays are re-sorted)
@@ -169,8 +187,10 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   limits_.dt = plan_.dt;
   limits_.energy_scale = ke0 + 0.5 * mass * aw * aw + mass * s.gravity * std::max(top, s.particles.d_mean());
   if (threads_ > 1) {
-    spills_.resize(static_cast<std::size_t>(threads_));
-    thread_loads_.assign(static_cast<std::size_t>(threads_), WallLoads{});
+    thread_loads_.resize(static_cast<std::size_t>(threads_));
+    deferred_xi_.resize(static_cast<std::size_t>(threads_));
+    share_.assign(static_cast<std::size_t>(threads_), 1.0 / threads_);
+    clock_.resize(static_cast<std::size_t>(threads_));
     thread_contacts_.assign(static_cast<std::size_t>(threads_), 0);
     thread_moved_.assign(2 * static_cast<std::size_t>(threads_), 0);
   }
@@ -192,49 +212,47 @@ void NativeBackend::force_block(int t) {
   const double* m = p_.m.data();
   if (threads_ == 1) {
     for (std::size_t i = 0; i < n; ++i) fx[i] = 0, fy[i] = -g * m[i], tq[i] = 0;
-    contacts_ = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {fx, fy, tq}, touching_[0]);
+    WallLoadSum sum{loads_};
+    contacts_ = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {fx, fy, tq}, touching_[0],
+                                         {nl_.history().data(), 0, INT32_MAX});
     contacts_ += wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, wall_candidates_.index().data(), 0,
-                                                  wall_candidates_.index().size(), loads_);
+                                                  wall_candidates_.index().size(), sum);
     return;
   }
 #ifdef SHAKER_HAVE_OPENMP
-  // Runs inside a parallel region, on every thread. Deterministic for a given thread count:
-  // thread t owns a fixed block of rows (balanced by list entries, see prepare_forces) and writes
-  // the forces of those particles only; a pair whose partner lies in a later block is spilled,
-  // and after the barrier that ends the force pass one thread adds them in thread order
-  // (apply_spills, in the step's serial tail). No atomics, no per-thread copy of the force arrays.
-  const int nt = threads_;
+  // Runs inside a parallel region, on every thread. Thread t owns a block of rows and writes the
+  // forces of those particles only, each contribution in the order one thread adds it: first the
+  // share of the earlier blocks' rows that reach into the block (computed again here, a column of
+  // the bed), then its own rows, skipping partners in later blocks (their threads add those). So
+  // the same bits for any thread count and split. The springs of the rows that a later thread
+  // reads are written to a copy until the barrier (gather_thread_results puts them in the list).
   const auto ut = static_cast<std::size_t>(t);
-  const std::size_t r0 = row_split_[ut], r1 = row_split_[ut + 1];
+  const std::size_t r0 = row_split_[ut], r1 = row_split_[ut + 1], d = deferred_from_[ut];
   for (std::size_t i = r0; i < r1; ++i) fx[i] = 0, fy[i] = -g * m[i], tq[i] = 0;
-  Spill& spill = spills_[ut];
-  long contacts = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, r0, r1, {fx, fy, tq}, touching_[ut],
-                                           t + 1 < nt ? &spill : nullptr);
+  const ForceBuffer out{fx, fy, tq};
+  if (earlier_from_[ut] < r0)
+    earlier_rows_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, earlier_from_[ut], r0, r1, out, touching_[ut]);
+  std::vector<double>& history = nl_.history();
+  const auto own_end = static_cast<std::int32_t>(r1);
+  long contacts = pair_forces<N, T, Clamp, true>(p_, nl_, law_.pp, dt, r0, d, out, touching_[ut],
+                                                 {history.data(), 0, own_end});
+  if (d < r1) {  // only with a spring history (else d == r1)
+    const std::int32_t k0 = nl_.row_start()[d], k1 = nl_.row_start()[r1];
+    std::vector<double>& copy = deferred_xi_[ut];
+    copy.assign(history.begin() + k0, history.begin() + k1);
+    contacts += pair_forces<N, T, Clamp, true>(p_, nl_, law_.pp, dt, d, r1, out, touching_[ut], {copy.data(), k0, own_end});
+  }
+  clock_[ut].entries += nl_.row_start()[r1] - nl_.row_start()[r0];
   // Walls of this block's particles (candidates are in ascending order).
   const std::int32_t* cand = wall_candidates_.index().data();
   const std::size_t nc = wall_candidates_.index().size();
-  thread_loads_[ut].clear();
+  WallLoadLog& log = thread_loads_[ut];
+  log.clear();
   const std::size_t w0 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r0)) - cand);
   const std::size_t w1 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r1)) - cand);
-  contacts += wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, cand, w0, w1, thread_loads_[ut]);
+  contacts += wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, cand, w0, w1, log);
   thread_contacts_[ut] = contacts;
 #endif
-}
-
-/// The spilled pairs added to their partners' forces, serially in thread order: for a particle,
-/// the same additions in the same order as when its block's thread added them after a barrier
-/// (the same bits), in the step's serial tail instead; a few hundred entries a step at 16k.
-void NativeBackend::apply_spills() {
-  double* fx = p_.fx.data();
-  double* fy = p_.fy.data();
-  double* tq = p_.tq.data();
-  for (int u = 0; u + 1 < threads_; ++u) {
-    const Spill& sp = spills_[static_cast<std::size_t>(u)];
-    for (std::size_t e = 0; e < sp.size; ++e) {
-      const auto j = static_cast<std::size_t>(sp.j[e]);
-      fx[j] += sp.fx[e], fy[j] += sp.fy[e], tq[j] += sp.tq[e];
-    }
-  }
 }
 
 template <NormalRole N, TangentialRole T>
@@ -264,42 +282,88 @@ NativeBackend::ForceBlock NativeBackend::pick_force_block() const {
 }
 
 /// The serial part of a force pass: the container's geometry at t, the wall candidates, and (on
-/// several threads, after a rebuild) each thread's block of rows, balanced by list entries.
+/// several threads) each thread's block of rows, made again after a rebuild or when the measured
+/// balance calls for it.
 void NativeBackend::prepare_forces() {
   g_.y_floor = motion_.y(t_);
   g_.v_wall = motion_.v(t_);
   g_.top = g_.y_floor + scene_.container.wall_height;
   if (wall_candidates_.stale(nl_, g_)) wall_candidates_.select(p_, nl_, g_, wc_);
   loads_.clear();
-  // The split depends on the list only: recomputed when it was rebuilt.
-  if (threads_ == 1 || split_build_ == nl_.rebuilds()) return;
+  if (threads_ == 1) return;
+  const bool rebalance = rebalance_due();
+  if (split_build_ == nl_.rebuilds() && !rebalance) return;
   split_build_ = nl_.rebuilds();
+  split_rows();
+}
+
+/// Every kWindow steps, each thread's speed (list entries per second of its force pass): when the
+/// slowest thread was more than kSlack behind the mean, the shares move halfway to the speeds'
+/// (halfway: one window's timing is noisy). The cores of a VM change speed against each other by
+/// up to 50 % within minutes; a fixed split leaves the faster thread waiting at every barrier.
+bool NativeBackend::rebalance_due() {
+  constexpr long kWindow = 64;
+  constexpr double kSlack = 0.03;
+  const ThreadSplit mode = scene_.native.thread_split;
+  if (mode == ThreadSplit::Even || ++window_steps_ < kWindow) return false;
+  window_steps_ = 0;
+  if (mode == ThreadSplit::Scrambled) {  // shares 0.1-1.9 of even, a new cut each window
+    double sum = 0;
+    for (std::size_t t = 0; t < share_.size(); ++t)
+      sum += share_[t] = 1 + 0.9 * std::sin(2.399963 * static_cast<double>(resplits_ * 7 + static_cast<long>(t)));
+    for (double& s : share_) s /= sum;
+    ++resplits_;
+    return true;
+  }
+  double busiest = 0, mean = 0, speeds = 0;
+  std::vector<double> speed(share_.size());
+  for (std::size_t t = 0; t < share_.size(); ++t) {
+    const ThreadClock& c = clock_[t];
+    if (c.busy_s <= 0 || c.entries <= 0) speed.assign(share_.size(), 0);
+    if (c.busy_s <= 0 || c.entries <= 0) break;
+    speed[t] = c.entries / c.busy_s;
+    speeds += speed[t];
+    busiest = std::max(busiest, c.busy_s);
+    mean += c.busy_s / static_cast<double>(share_.size());
+  }
+  for (auto& c : clock_) c = ThreadClock{};
+  if (speeds <= 0 || busiest <= (1 + kSlack) * mean) return false;
+  for (std::size_t t = 0; t < share_.size(); ++t) share_[t] = 0.5 * share_[t] + 0.5 * speed[t] / speeds;
+  ++resplits_;
+  return true;
+}
+
+/// The rows cut into blocks of share_[t] of the list entries, and what each block's thread must
+/// know of the others' (mark_boundary).
+void NativeBackend::split_rows() {
   const std::size_t n = p_.size();
   const auto& start = nl_.row_start();
   std::vector<std::size_t>& rows = row_split_;
   rows.assign(static_cast<std::size_t>(threads_) + 1, n);
   rows[0] = 0;
+  double cumulative = 0;
   for (int t = 1; t < threads_; ++t) {
-    std::int32_t target = static_cast<std::int32_t>(static_cast<double>(start[n]) * t / threads_);
-    rows[t] = static_cast<std::size_t>(std::lower_bound(start.begin(), start.end() - 1, target) - start.begin());
+    cumulative += share_[static_cast<std::size_t>(t) - 1];
+    const auto target = static_cast<std::int32_t>(static_cast<double>(start[n]) * cumulative);
+    rows[t] = std::max(rows[t - 1], static_cast<std::size_t>(std::lower_bound(start.begin(), start.end() - 1, target) - start.begin()));
   }
   mark_boundary();
 }
 
-/// After a threaded force pass: the spills added, then the threads' contact counts and wall loads
-/// summed in thread order.
+/// After a threaded force pass: the deferred springs put in the list, then the threads' contact
+/// counts and wall loads summed in thread order (the wall loads contact by contact: the same
+/// additions as one thread's).
 void NativeBackend::gather_thread_results() {
-  apply_spills();
   contacts_ = 0;
+  std::vector<double>& history = nl_.history();
   for (int t = 0; t < threads_; ++t) {
     const auto ut = static_cast<std::size_t>(t);
+    if (deferred_from_[ut] < row_split_[ut + 1]) {
+      const std::vector<double>& copy = deferred_xi_[ut];
+      std::copy(copy.begin(), copy.end(), history.begin() + nl_.row_start()[deferred_from_[ut]]);
+    }
     contacts_ += thread_contacts_[ut];
-    if (record_)
-      for (int w = 0; w < 3; ++w) {
-        const WallLoad& l = thread_loads_[ut].wall[w];
-        loads_.wall[w].fx += l.fx, loads_.wall[w].fy += l.fy;
-        loads_.wall[w].contacts += l.contacts, loads_.wall[w].onsets += l.onsets;
-      }
+    if (record_) thread_loads_[ut].add_to(loads_);
   }
 }
 
@@ -366,7 +430,7 @@ bool NativeBackend::first_half(std::size_t i0, std::size_t i1, bool pending) {
 
 /// The next step's first half on this thread's rows, right after its force pass (the data still
 /// in its core's cache, and no barrier between the two): all but the block's boundary particles,
-/// whose forces wait for the spills and whose positions earlier blocks may still be reading.
+/// whose positions and velocities other threads may still be reading.
 bool NativeBackend::first_half_fused(int thread) {
   const auto ut = static_cast<std::size_t>(thread);
   std::size_t from = row_split_[ut];
@@ -378,7 +442,7 @@ bool NativeBackend::first_half_fused(int thread) {
   return first_half(from, row_split_[ut + 1], true) | moved;
 }
 
-/// After the force pass's barrier and the spills: the boundary particles' first half (a column
+/// After the force pass's barrier: the boundary particles' first half (a column
 /// or two of the bed per block, mostly consecutive: swept as runs).
 bool NativeBackend::first_half_boundary() {
   bool moved = false;
@@ -390,24 +454,40 @@ bool NativeBackend::first_half_boundary() {
   return moved;
 }
 
-/// For the row split just made: each block's particles that are partners of an earlier block's
-/// rows. A row's partners are sorted, so only its tail past the block's end is read.
+/// For the row split just made: the particles each block's thread shares with another (see
+/// boundary_), the first earlier row whose pairs reach into each block (earlier_from_), and the
+/// first row of each block that a later block reads (deferred_from_). A row's partners are sorted,
+/// so only its tail past the block's end is read.
 void NativeBackend::mark_boundary() {
+  const std::size_t n = p_.size(), nt = static_cast<std::size_t>(threads_);
   const auto& start = nl_.row_start();
   const auto& partner = nl_.partner();
   std::vector<std::uint8_t>& mark = boundary_mark_;
-  mark.assign(p_.size(), 0);
-  for (int u = 0; u + 1 < threads_; ++u) {
-    const auto end = static_cast<std::int32_t>(row_split_[static_cast<std::size_t>(u) + 1]);
-    for (std::size_t i = row_split_[static_cast<std::size_t>(u)]; i < static_cast<std::size_t>(end); ++i)
-      for (std::int32_t k = start[i + 1] - 1; k >= start[i] && partner[static_cast<std::size_t>(k)] >= end; --k)
+  mark.assign(n, 0);
+  earlier_from_.assign(row_split_.begin(), row_split_.end() - 1);
+  deferred_from_.assign(row_split_.begin() + 1, row_split_.end());
+  for (std::size_t u = 0; u + 1 < nt; ++u) {
+    const auto end = static_cast<std::int32_t>(row_split_[u + 1]);
+    for (std::size_t i = row_split_[u]; i < static_cast<std::size_t>(end); ++i) {
+      const std::int32_t last = start[i + 1] - 1;
+      if (last < start[i] || partner[static_cast<std::size_t>(last)] < end) continue;
+      mark[i] = 1;  // read by the partners' threads
+      for (std::int32_t k = last; k >= start[i] && partner[static_cast<std::size_t>(k)] >= end; --k)
         mark[static_cast<std::size_t>(partner[static_cast<std::size_t>(k)])] = 1;
+      // The later blocks this row reaches into: it is among their earlier rows.
+      for (std::size_t v = u + 1; v < nt && row_split_[v] <= static_cast<std::size_t>(partner[static_cast<std::size_t>(last)]); ++v)
+        earlier_from_[v] = std::min(earlier_from_[v], i);
+    }
   }
-  boundary_.resize(static_cast<std::size_t>(threads_));
-  for (int u = 0; u < threads_; ++u) {
-    auto& b = boundary_[static_cast<std::size_t>(u)];
+  // A block's rows from the first that a later block reads (the earlier_from_ are ascending).
+  for (std::size_t u = 0; u + 1 < nt; ++u)
+    if (!nl_.history().empty())
+      deferred_from_[u] = std::clamp(earlier_from_[u + 1], row_split_[u], row_split_[u + 1]);
+  boundary_.resize(nt);
+  for (std::size_t u = 0; u < nt; ++u) {
+    auto& b = boundary_[u];
     b.clear();
-    for (std::size_t i = row_split_[static_cast<std::size_t>(u)]; i < row_split_[static_cast<std::size_t>(u) + 1]; ++i)
+    for (std::size_t i = row_split_[u]; i < row_split_[u + 1]; ++i)
       if (mark[i]) b.push_back(static_cast<std::int32_t>(i));
   }
 }
@@ -447,10 +527,11 @@ void NativeBackend::advance(long steps, const std::function<void()>& after_step)
 /// each thread's first half on its rows of the last force pass, a barrier, on a rebuild step the
 /// list rebuild (the threads share its row scan), the force pass; then, unless it is the last step
 /// or a guard step, the next step's first half fused onto the force pass (see first_half_fused),
-/// a barrier, and one thread's serial tail: the spills, the boundary particles' first half, the
-/// guard, `after_step`, the next step's container. Elementwise sweeps and a fixed row split, so
-/// the same bits as step() after step(); the fused step only saves a barrier and a sweep of cold
-/// data, which is why `after_step` must not read the particles.
+/// a barrier, and one thread's serial tail: the deferred springs and the wall loads, the boundary
+/// particles' first half, the guard, `after_step`, the next step's container (and, when due, a new
+/// row split). Elementwise sweeps and a force pass whose bits do not depend on the split, so the
+/// same bits as step() after step(), and as one thread; the fused step only saves a barrier and a
+/// sweep of cold data, which is why `after_step` must not read the particles.
 void NativeBackend::advance_threads(long steps, const std::function<void()>& after_step) {
 #ifdef SHAKER_HAVE_OPENMP
   if (failure_ || steps <= 0) return;
@@ -497,9 +578,11 @@ void NativeBackend::advance_threads(long steps, const std::function<void()>& aft
         }  // an implicit barrier
         if (stop) break;
       }
+      const double busy_from = omp_get_wtime();
       (this->*block)(t);
       const bool fuse = s + 1 < steps && steps_ % guard != 0;  // steps_ changes in the single below only
       if (fuse) moved_flags(steps_ + 1)[ut] = first_half_fused(t);
+      clock_[ut].busy_s += omp_get_wtime() - busy_from;
 #pragma omp barrier
 #pragma omp single
       {
@@ -585,7 +668,8 @@ nlohmann::json NativeBackend::active() const {
   std::size_t bytes = nl_.bytes() + wall_candidates_.bytes() + p_.size() * (12 * sizeof(double) + 1 + sizeof(std::int32_t));
   for (const auto& v : wc_.xi) bytes += v.capacity() * sizeof(double);
   for (const auto& t : touching_) bytes += t.entry.capacity() * (3 * sizeof(std::int32_t) + 5 * sizeof(double));
-  for (const auto& sp : spills_) bytes += sp.j.capacity() * (sizeof(std::int32_t) + 3 * sizeof(double));
+  for (const auto& d : deferred_xi_) bytes += d.capacity() * sizeof(double);
+  for (const auto& l : thread_loads_) bytes += l.fx.capacity() * (2 * sizeof(double) + 2);
   return {{"contact_model", law_.model.name},
           {"force_kernels", {{"normal", to_string(law_.model.normal)},
                              {"damping", to_string(law_.model.damping)},
@@ -606,6 +690,10 @@ nlohmann::json NativeBackend::active() const {
           {"dt_s", plan_.dt},
           {"steps_per_cycle", plan_.steps_per_cycle},
           {"threads", threads_},
+          {"thread_split", {{"mode", to_string(scene_.native.thread_split)},
+                            {"applies", threads_ > 1},
+                            {"entry_shares", share_},
+                            {"resplits", resplits_}}},
           {"memory_bytes_per_particle", p_.size() ? static_cast<double>(bytes) / static_cast<double>(p_.size()) : 0},
           {"runtime_guard", {{"interval_steps", scene_.native.guard_interval},
                              {"max_overlap_fraction", limits_.max_overlap_fraction},

@@ -97,6 +97,17 @@ struct RunLength {
   double duration = 0;   ///< s; for scenes without vibration (then cycles are unused)
 };
 
+/// How the native backend cuts the rows into the threads' blocks. The bits never depend on it.
+enum class ThreadSplit {
+  Measured,   ///< list entries in proportion to each thread's measured speed (re-cut when 3 % off)
+  Even,       ///< equal list entries per thread, re-cut at each list rebuild only
+  Scrambled,  ///< a different uneven cut every 64 steps: a check that the bits do not depend on it
+};
+
+inline const char* to_string(ThreadSplit s) {
+  return s == ThreadSplit::Even ? "even" : s == ThreadSplit::Scrambled ? "scrambled" : "measured";
+}
+
 /// Settings only the native backend has.
 struct NativeSettings {
   bool clamp_normal = false;      ///< no tensile normal force (F_n >= 0)
@@ -105,6 +116,7 @@ struct NativeSettings {
   double ke_blowup_factor = 100;  ///< runtime guard: KE above this times the energy scale stops the run
   int guard_interval = 64;        ///< steps between runtime guard checks
   int sort_interval = 16;         ///< neighbour-list rebuilds between spatial re-sorts of the arrays (0: never)
+  ThreadSplit thread_split = ThreadSplit::Measured;  ///< on several threads
 };
 
 /// Settings only the Box2D backend has.

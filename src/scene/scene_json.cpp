@@ -262,6 +262,8 @@ void parse_native(JsonObject o, Scene& s) {
   n.ke_blowup_factor = o.number("ke_blowup_factor", kPos, n.ke_blowup_factor);
   n.guard_interval = static_cast<int>(o.integer("guard_interval", Range::closed(1, 1e6), n.guard_interval));
   n.sort_interval = static_cast<int>(o.integer("sort_interval", Range::closed(0, 1e6), n.sort_interval));
+  const std::string split = o.string("thread_split", {"measured", "even", "scrambled"}, "measured");
+  n.thread_split = split == "even" ? ThreadSplit::Even : split == "scrambled" ? ThreadSplit::Scrambled : ThreadSplit::Measured;
   o.finish();
 }
 

@@ -57,7 +57,8 @@ nlohmann::json scene_to_json(const Scene& s) {
                  {"max_overlap_fraction", s.native.max_overlap_fraction},
                  {"ke_blowup_factor", s.native.ke_blowup_factor},
                  {"guard_interval", s.native.guard_interval},
-                 {"sort_interval", s.native.sort_interval}};
+                 {"sort_interval", s.native.sort_interval},
+                 {"thread_split", to_string(s.native.thread_split)}};
   j["box2d"] = {{"steps_per_cycle", s.box2d.steps_per_cycle},
                 {"velocity_iterations", s.box2d.velocity_iterations},
                 {"position_iterations", s.box2d.position_iterations},

@@ -71,7 +71,8 @@ void PairForcesSpringCoulomb(benchmark::State& state) {
   long touching = 0;
   for (auto _ : state) {
     touching = pair_forces<NormalRole::Linear, TangentialRole::SpringCoulomb, false>(
-        p, nl, table1_pp(), 3.5e-6, 0, n, {p.fx.data(), p.fy.data(), p.tq.data()}, scratch);
+        p, nl, table1_pp(), 3.5e-6, 0, n, {p.fx.data(), p.fy.data(), p.tq.data()}, scratch,
+        {nl.history().data(), 0, INT32_MAX});
     benchmark::DoNotOptimize(p.fx.data());
   }
   state.counters["touching_per_particle"] = static_cast<double>(touching) / static_cast<double>(n);
@@ -106,7 +107,8 @@ void WallForcesOfCandidates(benchmark::State& state) {
   wc.touching.assign(n, 0);
   WallCandidates cand;
   cand.select(p, nl, g, wc);
-  WallLoads loads;
+  WallLoads totals;
+  WallLoadSum loads{totals};
   const PairLaw pw{10580, 1.667e-2, 10580, 1.0, 0};
   for (auto _ : state) {
     auto c = wall_forces<NormalRole::Linear, TangentialRole::SpringCoulomb, false, true>(

@@ -44,21 +44,22 @@ TEST(NativeTouchTest, CompactsExactlyTheOverlappingEntriesAndDropsSeparatedSprin
   ASSERT_GT(want.size(), 100u);
   ASSERT_LT(want.size(), static_cast<std::size_t>(m));
 
-  // Over the whole list and over a block starting mid-row (a thread's block boundary).
+  // Over the whole list and over a block starting mid-row; the block's springs and its touching
+  // entries are numbered from its first entry (a segment copy can stand in for the list's array).
   for (std::int32_t k0 : {0, 37}) {
     SCOPED_TRACE(k0);
     std::vector<double> got_xi = xi;
     std::vector<std::int32_t> hit(static_cast<std::size_t>(m + 8)), hi(hit.size()), hj(hit.size());
     const std::size_t hits = touching_entries<true>(x.data(), y.data(), nl.touch_distance2().data(), nl.owner().data(),
-                                                    nl.partner().data(), got_xi.data(), k0, m, hit.data(), hi.data(), hj.data());
+                                                    nl.partner().data(), got_xi.data() + k0, k0, m, hit.data(), hi.data(), hj.data());
     std::vector<std::int32_t> expected;
     for (std::int32_t k : want)
       if (k >= k0) expected.push_back(k);
     ASSERT_EQ(hits, expected.size());
     for (std::size_t h = 0; h < hits; ++h) {
-      ASSERT_EQ(hit[h], expected[h]) << "hit " << h;
-      EXPECT_EQ(hi[h], nl.owner()[static_cast<std::size_t>(hit[h])]);
-      EXPECT_EQ(hj[h], nl.partner()[static_cast<std::size_t>(hit[h])]);
+      ASSERT_EQ(hit[h] + k0, expected[h]) << "hit " << h;
+      EXPECT_EQ(hi[h], nl.owner()[static_cast<std::size_t>(expected[h])]);
+      EXPECT_EQ(hj[h], nl.partner()[static_cast<std::size_t>(expected[h])]);
     }
     for (std::int32_t k = k0; k < m; ++k) EXPECT_EQ(got_xi[static_cast<std::size_t>(k)], want_xi[static_cast<std::size_t>(k)]) << k;
   }

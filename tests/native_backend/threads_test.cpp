@@ -1,6 +1,6 @@
-// The OpenMP path of the native force pass: bitwise reproducible for a given thread count (fixed
-// row blocks, partners in later blocks spilled and added in thread order, no atomics), and the same
-// physics as one thread up to the order of the additions.
+// The OpenMP path of the native step: the same bits as one thread for any thread count and any
+// split of the rows (each thread adds every contribution to its particles in one thread's order,
+// see native_backend/force_pass.h), reproducible run to run, and advance() equal to step().
 
 #include <cmath>
 #include <stdexcept>
@@ -100,42 +100,62 @@ TEST(NativeThreads, AdvancesCallbackCannotReadTheParticlesAndItsExceptionComesOu
   EXPECT_EQ(calls, 3) << "no call after the one that threw";
 }
 
-Scene compressed_lattice();
 
-TEST(NativeThreads, TwoAndThreeThreadsMatchOneThreadUpToRoundingOnADenseBed) {
-  for (int threads : {2, 3}) {
+TEST(NativeThreads, AnyThreadCountAndAnyRowSplitGiveTheBitsOfOneThreadOnADenseBed) {
+  // Every particle touches its neighbours from the first step, so a block boundary cuts through
+  // loaded pairs whatever the split: the earlier block's rows reach into the later block, and the
+  // later block's thread adds their share itself, in one thread's order.
+  const Scene s = parse_scene(test::compressed_lattice(11, false));
+  auto one = create_native_backend(s, 1);
+  advance(*one, 0, 200);
+  ParticleState a;
+  one->read_state(a);
+  EXPECT_GT(one->contact_count(), 100) << "still touching after 200 steps of expansion";
+  for (int threads : {2, 3, 5}) {
     SCOPED_TRACE(threads);
-    const Scene s = compressed_lattice();
-    auto one = create_native_backend(s, 1), two = create_native_backend(s, threads);
-    advance(*one, 0, 20);
-    advance(*two, 0, 20);
-    EXPECT_GT(one->contact_count(), 500);
-    EXPECT_EQ(one->contact_count(), two->contact_count());
-    ParticleState a, b;
-    one->read_state(a);
-    two->read_state(b);
-    double dx = 0, dv = 0, vmax = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      dx = std::max(dx, std::abs(a.x[i] - b.x[i]) + std::abs(a.y[i] - b.y[i]));
-      dv = std::max(dv, std::abs(a.vx[i] - b.vx[i]) + std::abs(a.vy[i] - b.vy[i]) + std::abs(a.omega[i] - b.omega[i]) * 5e-4);
-      vmax = std::max(vmax, std::abs(a.vx[i]) + std::abs(a.vy[i]));
-    }
-    EXPECT_GT(vmax, 1e-3) << "the compressed lattice should be expanding";
-    EXPECT_LT(dx, 1e-15) << "m; positions are ~1e-2 m";
-    EXPECT_LT(dv, 1e-10 * vmax);
-    double fy1 = 0, fy2 = 0;
-    for (int w = 0; w < 3; ++w) fy1 += one->wall_loads().wall[w].fy, fy2 += two->wall_loads().wall[w].fy;
-    EXPECT_NEAR(fy1, fy2, 1e-9 * std::abs(fy1));
-    EXPECT_NE(fy1, 0.0);
+    auto many = create_native_backend(s, threads);
+    advance(*many, 0, 200);
+    ParticleState b;
+    many->read_state(b);
+    EXPECT_EQ(one->contact_count(), many->contact_count());
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.y, b.y);
+    EXPECT_EQ(a.vx, b.vx);
+    EXPECT_EQ(a.omega, b.omega);
+    for (int w = 0; w < 3; ++w) EXPECT_EQ(one->wall_loads().wall[w].fy, many->wall_loads().wall[w].fy);
   }
 }
 
-Scene compressed_lattice() {
-  // A compressed lattice (pitch 0.995 d_mean, diameters 0.9-1.1 mm): every particle touches its
-  // neighbours from the first step. The thread count changes only the order of the additions, so
-  // after a few steps the states agree to rounding (a trajectory over many collisions would not:
-  // rounding differences grow chaotically).
-  return parse_scene(test::compressed_lattice(11, false));
+TEST(NativeThreads, AShakenBedOnTwoAndThreeThreadsWithScrambledSplitsHasTheBitsOfOneThread) {
+  // A new, uneven row split every 64 steps (thread_split "scrambled"; the default follows the
+  // threads' measured speed, so it changes with the machine's load), across settling, rebuilds,
+  // re-sorts and side-wall contacts: positions, velocities, spins, contact counts and the wall
+  // loads after 34 000 steps, bit for bit.
+  nlohmann::json j = test::small_shaken_bed(400, 20);
+  const Scene plain = parse_scene(j);
+  j["native"] = {{"thread_split", "scrambled"}};
+  const Scene scrambled = parse_scene(j);
+  auto one = create_native_backend(plain, 1);
+  advance(*one, 20000, 14270);
+  ParticleState a;
+  one->read_state(a);
+  for (int threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    auto many = create_native_backend(scrambled, threads);
+    advance(*many, 20000, 14270);
+    ParticleState b;
+    many->read_state(b);
+    EXPECT_GT(many->active()["thread_split"]["resplits"].get<long>(), 400);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.vy, b.vy);
+    EXPECT_EQ(a.omega, b.omega);
+    EXPECT_EQ(one->contact_count(), many->contact_count());
+    for (int w = 0; w < 3; ++w) {
+      EXPECT_EQ(one->wall_loads().wall[w].fy, many->wall_loads().wall[w].fy);
+      EXPECT_EQ(one->wall_loads().wall[w].onsets, many->wall_loads().wall[w].onsets);
+    }
+  }
+  EXPECT_GT(one->wall_loads().wall[1].contacts + one->wall_loads().wall[2].contacts, 0) << "side walls touched";
 }
 
 }  // namespace

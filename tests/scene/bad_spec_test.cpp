@@ -34,6 +34,7 @@ std::vector<BadSpec> bad_specs() {
       {"MissingDiameterMax", [](json& j) { j["particles"]["diameter"].erase("max"); }, "/particles/diameter/max"},
       {"CountAndDepthBoth", [](json& j) { j["particles"]["bed_depth_over_d"] = 20; }, "/particles/bed_depth_over_d"},
       {"UnknownInertia", [](json& j) { j["particles"]["inertia"] = "hollow"; }, "/particles/inertia"},
+      {"UnknownThreadSplit", [](json& j) { j["native"]["thread_split"] = "dynamic"; }, "/native/thread_split"},
       {"RestitutionAboveOne", [](json& j) { auto& m = j["materials"]["particle_particle"]; m.erase("nu_n"); m["restitution"] = 1.2; }, "/materials/particle_particle/restitution"},
       {"RestitutionZero", [](json& j) { auto& m = j["materials"]["particle_wall"]; m.erase("nu_n"); m["restitution"] = 0; }, "/materials/particle_wall/restitution"},
       {"NegativeFriction", [](json& j) { j["materials"]["particle_wall"]["mu"] = -0.1; }, "/materials/particle_wall/mu"},
