@@ -316,19 +316,19 @@ bool NativeBackend::rebalance_due() {
     return true;
   }
   double busiest = 0, mean = 0, speeds = 0;
-  std::vector<double> speed(share_.size());
-  for (std::size_t t = 0; t < share_.size(); ++t) {
-    const ThreadClock& c = clock_[t];
-    if (c.busy_s <= 0 || c.entries <= 0) speed.assign(share_.size(), 0);
-    if (c.busy_s <= 0 || c.entries <= 0) break;
-    speed[t] = c.entries / c.busy_s;
-    speeds += speed[t];
+  bool timed = true;  // false: an empty block, or no pass timed in the window
+  for (const ThreadClock& c : clock_) {
+    timed = timed && c.busy_s > 0 && c.entries > 0;
+    speeds += timed ? c.entries / c.busy_s : 0;
     busiest = std::max(busiest, c.busy_s);
-    mean += c.busy_s / static_cast<double>(share_.size());
+    mean += c.busy_s / static_cast<double>(clock_.size());
   }
-  for (auto& c : clock_) c = ThreadClock{};
-  if (speeds <= 0 || busiest <= (1 + kSlack) * mean) return false;
-  for (std::size_t t = 0; t < share_.size(); ++t) share_[t] = 0.5 * share_[t] + 0.5 * speed[t] / speeds;
+  const bool resplit = timed && busiest > (1 + kSlack) * mean;
+  for (std::size_t t = 0; t < share_.size(); ++t) {
+    if (resplit) share_[t] = 0.5 * share_[t] + 0.5 * clock_[t].entries / clock_[t].busy_s / speeds;
+    clock_[t] = ThreadClock{};
+  }
+  if (!resplit) return false;
   ++resplits_;
   return true;
 }
