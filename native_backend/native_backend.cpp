@@ -43,7 +43,7 @@ class NativeBackend final : public Backend {
   long steps_taken() const override { return steps_; }
   void start_vibration() override { motion_.start(t_); }
   void step() override;
-  void advance(long steps, const std::function<void()>& after_step) override;
+  long advance(long steps, const std::function<void()>& after_step) override;
   const NumericalFailure* failure() const override { return failure_ ? &*failure_ : nullptr; }
   void read_state(ParticleState& out) const override;
   ContainerState container() const override { return {motion_.y(t_), motion_.v(t_)}; }
@@ -71,7 +71,7 @@ class NativeBackend final : public Backend {
   bool first_half_boundary();
   void mark_boundary();
   void end_step();
-  void advance_threads(long steps, const std::function<void()>& after_step);
+  void advance_threads(long steps, const std::function<void()>& after_step);  // see advance
   ForceBlock pick_force_block() const;
   template <NormalRole N, TangentialRole T>
   ForceBlock pick_clamp_record() const;
@@ -518,9 +518,11 @@ void NativeBackend::step() {
   end_step();
 }
 
-void NativeBackend::advance(long steps, const std::function<void()>& after_step) {
-  if (threads_ > 1) return advance_threads(steps, after_step);
-  Backend::advance(steps, after_step);
+long NativeBackend::advance(long steps, const std::function<void()>& after_step) {
+  if (threads_ == 1) return Backend::advance(steps, after_step);
+  const long before = steps_;  // a step counts once begun, as step() counts it
+  advance_threads(steps, after_step);
+  return steps_ - before;
 }
 
 /// Several threads, one parallel region for all the steps (no fork and join a step). A step:

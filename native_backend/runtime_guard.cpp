@@ -114,11 +114,16 @@ std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const Neig
   const double* __restrict vy = p.vy.data();
   const double* __restrict w = p.w.data();
   const double* __restrict r = p.r.data();
+  const double* __restrict mass = p.m.data();
+  const double* __restrict inv_I = p.inv_I.data();
   int flagged = 0;
-  double worst = 0;
+  double worst = 0, ke = 0;
   const double big = std::numeric_limits<double>::max();
-#pragma omp simd reduction(| : flagged) reduction(max : worst)
+  // The kinetic energy in vector lanes: summed in another order than kinetic_energy(), so only a
+  // screen; find_failure decides with the serial sum.
+#pragma omp simd reduction(| : flagged) reduction(max : worst) reduction(+ : ke)
   for (std::size_t i = 0; i < n; ++i) {
+    ke += 0.5 * mass[i] * (vx[i] * vx[i] + vy[i] * vy[i]) + (inv_I[i] > 0 ? 0.5 * w[i] * w[i] / inv_I[i] : 0.0);
     // |v| <= max is false for NaN and infinities: std::isfinite, in a form that vectorises.
     const bool finite = std::abs(x[i]) <= big && std::abs(y[i]) <= big && std::abs(vx[i]) <= big &&
                         std::abs(vy[i]) <= big && std::abs(w[i]) <= big;
@@ -144,8 +149,8 @@ std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const Neig
     worst = std::max(worst, delta / (2 * std::min(r[i], r[j])));
   }
   if (worst > lim.max_overlap_fraction) return find_failure(p, nl, g, lim, step, id);
-  if (lim.energy_scale > 0 && kinetic_energy(p) > lim.ke_factor * lim.energy_scale)
-    return find_failure(p, nl, g, lim, step, id);
+  // The margin covers the two sums' different rounding (relative n eps, ~1e-12 at 64k particles).
+  if (lim.energy_scale > 0 && ke > (1 - 1e-9) * lim.ke_factor * lim.energy_scale) return find_failure(p, nl, g, lim, step, id);
   return std::nullopt;
 }
 

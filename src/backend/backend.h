@@ -46,12 +46,15 @@ class Backend {
   /// with that step's time(), container(), wall_loads() and contact_count() readable. Not the
   /// particles: a backend may already have begun the next step's particle update (the native one
   /// on several threads fuses it into the force pass), so read_state() waits for the return.
-  /// The same numbers as calling step() `steps` times.
-  virtual void advance(long steps, const std::function<void()>& after_step = {}) {
-    for (long k = 0; k < steps && !failure(); ++k) {
+  /// The same numbers as calling step() `steps` times. Returns the steps taken (fewer than asked
+  /// only after a failure).
+  virtual long advance(long steps, const std::function<void()>& after_step = {}) {
+    long k = 0;
+    for (; k < steps && !failure(); ++k) {
       step();
       if (after_step) after_step();
     }
+    return k;
   }
   virtual const NumericalFailure* failure() const = 0;
 

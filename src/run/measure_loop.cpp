@@ -69,8 +69,8 @@ void MeasureLoop::run(long cycles, double* contacts, void (*on_cycle)(void*, lon
       if (!frame_steps.empty()) deliver_frames(c, k, false);
       const auto next = std::upper_bound(frame_steps.begin(), frame_steps.end(), k);
       const long until = next == frame_steps.end() ? spc_ : std::min(*next, spc_);
-      backend_.advance(until - k, hook);
-      if (!hook) k = until;  // no hook counts them (a failed stretch ends the loop anyway)
+      const long taken = backend_.advance(until - k, hook);
+      if (!hook) k += taken;  // else the hook counted them
     }
     if (on_cycle) on_cycle(user, c);
   }

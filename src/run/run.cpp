@@ -113,7 +113,7 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
     const long min_steps = std::lround(scene.run.settle.min_time / dt);
     double ke_pp = 0;
     while (settle_steps < settle_max && !failed()) {
-      backend->advance(std::min(check - settle_steps % check, settle_max - settle_steps), [&] { ++settle_steps; });
+      settle_steps += backend->advance(std::min(check - settle_steps % check, settle_max - settle_steps));
       if (settle_steps % check == 0) {
         backend->read_state(state);
         ke_pp = kinetic_energy(state) / std::max(1, n);

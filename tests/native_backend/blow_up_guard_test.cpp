@@ -57,8 +57,9 @@ TEST(NativeBlowUp, StiffnessTimesAThousandPastTheCheckStopsWithAGuard) {
     // advance() (on two threads one parallel region for all its steps) stops at the same step.
     auto a = find_backend("native", "backend").create(s, threads);
     long calls = 0;
-    a->advance(20000, [&] { ++calls; });
+    const long taken = a->advance(20000, [&] { ++calls; });
     ASSERT_NE(a->failure(), nullptr);
+    EXPECT_EQ(taken, stopped_at) << "advance returns the steps it took";
     EXPECT_EQ(a->failure()->kind, b->failure()->kind);
     EXPECT_EQ(a->failure()->step, b->failure()->step);
     EXPECT_EQ(a->steps_taken(), stopped_at);
