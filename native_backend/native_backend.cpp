@@ -199,19 +199,18 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
     sort_spatially();
     nl_.build(p_.x, p_.y, p_.r);
   }
+  for (std::size_t i = 0; i < n; ++i) p_.fx[i] = 0, p_.fy[i] = -s.gravity * p_.m[i], p_.tq[i] = 0;  // see kick_drift
   compute_forces();  // forces at t = 0 for the first half kick
 }
 
 template <NormalRole N, TangentialRole T, bool Clamp, bool Record>
 void NativeBackend::force_block(int t) {
   const std::size_t n = p_.size();
-  const double dt = plan_.dt, g = scene_.gravity;
+  const double dt = plan_.dt;  // the forces start at (0, -g m, 0): see kick_drift
   double* fx = p_.fx.data();
   double* fy = p_.fy.data();
   double* tq = p_.tq.data();
-  const double* m = p_.m.data();
   if (threads_ == 1) {
-    for (std::size_t i = 0; i < n; ++i) fx[i] = 0, fy[i] = -g * m[i], tq[i] = 0;
     WallLoadSum sum{loads_};
     contacts_ = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {fx, fy, tq}, touching_[0],
                                          {nl_.history().data(), 0, INT32_MAX});
@@ -228,7 +227,6 @@ void NativeBackend::force_block(int t) {
   // reads are written to a copy until the barrier (gather_thread_results puts them in the list).
   const auto ut = static_cast<std::size_t>(t);
   const std::size_t r0 = row_split_[ut], r1 = row_split_[ut + 1], d = deferred_from_[ut];
-  for (std::size_t i = r0; i < r1; ++i) fx[i] = 0, fy[i] = -g * m[i], tq[i] = 0;
   const ForceBuffer out{fx, fy, tq};
   if (earlier_from_[ut] < r0)
     earlier_rows_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, earlier_from_[ut], r0, r1, out, touching_[ut]);
@@ -400,8 +398,9 @@ void NativeBackend::fail_at_rebuild() {
 }
 
 /// Kick (half step) and drift of particles [i0, i1), with the neighbour-list rebuild test in the
-/// same sweep; with `pending`, the last step's deferred second half kick first. Elementwise, so
-/// which thread sweeps which particles cannot change a bit. True when one moved past skin/2.
+/// same sweep; with `pending`, the last step's deferred second half kick first; the forces are then
+/// set to the next force pass's starting value (see kick_drift). Elementwise, so which thread
+/// sweeps which particles cannot change a bit. True when one moved past skin/2.
 bool NativeBackend::first_half(std::size_t i0, std::size_t i1, bool pending) {
   const double dt = plan_.dt, h = 0.5 * dt;
   double* __restrict x = p_.x.data();
@@ -409,21 +408,22 @@ bool NativeBackend::first_half(std::size_t i0, std::size_t i1, bool pending) {
   double* __restrict vx = p_.vx.data();
   double* __restrict vy = p_.vy.data();
   double* __restrict w = p_.w.data();
-  const double* __restrict fx = p_.fx.data();
-  const double* __restrict fy = p_.fy.data();
-  const double* __restrict tq = p_.tq.data();
+  double* __restrict fx = p_.fx.data();
+  double* __restrict fy = p_.fy.data();
+  double* __restrict tq = p_.tq.data();
   const double* __restrict im = p_.inv_m.data();
+  const double* __restrict m = p_.m.data();
   const double* __restrict iI = p_.inv_I.data();
   const double* xr = nl_.x_ref();
   const double* yr = nl_.y_ref();
-  const double lim2 = nl_.rebuild_threshold2();
+  const double lim2 = nl_.rebuild_threshold2(), g = scene_.gravity;
   bool moved;
   if (pending) {
-    moved = kick_drift<true>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2);
-    if (rotation_) kick_rotation<true>(i0, i1, h, w, tq, iI);
+    moved = kick_drift<true>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, m, g, xr, yr, lim2);
+    if (rotation_) kick_rotation<true, true>(i0, i1, h, w, tq, iI);
   } else {
-    moved = kick_drift<false>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, xr, yr, lim2);
-    if (rotation_) kick_rotation<false>(i0, i1, h, w, tq, iI);
+    moved = kick_drift<false>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, m, g, xr, yr, lim2);
+    if (rotation_) kick_rotation<false, true>(i0, i1, h, w, tq, iI);
   }
   return moved;
 }
@@ -625,11 +625,11 @@ void NativeBackend::apply_pending_kick() {
   double* w = p_.w.data();
   const double* fx = p_.fx.data();
   const double* fy = p_.fy.data();
-  const double* tq = p_.tq.data();
+  double* tq = p_.tq.data();  // not written (kick_rotation<false, false>)
   const double* im = p_.inv_m.data();
   const double* iI = p_.inv_I.data();
   kick(0, n, h, vx, vy, fx, fy, im);  // elementwise: the threads' split cannot change a bit
-  if (rotation_) kick_rotation<false>(0, n, h, w, tq, iI);
+  if (rotation_) kick_rotation<false, false>(0, n, h, w, tq, iI);
 }
 
 void NativeBackend::sort_spatially() {
@@ -695,7 +695,17 @@ nlohmann::json NativeBackend::active() const {
           {"thread_split", {{"mode", to_string(scene_.native.thread_split)},
                             {"applies", threads_ > 1},
                             {"entry_shares", share_},
-                            {"resplits", resplits_}}},
+                            {"resplits", resplits_},
+                            {"earlier_rows", [&] {  // per thread: rows of earlier blocks it computes again
+                               std::vector<std::size_t> v;
+                               for (std::size_t t = 0; t < earlier_from_.size(); ++t) v.push_back(row_split_[t] - earlier_from_[t]);
+                               return v;
+                             }()},
+                            {"boundary_particles", [&] {
+                               std::vector<std::size_t> v;
+                               for (const auto& b : boundary_) v.push_back(b.size());
+                               return v;
+                             }()}}},
           {"memory_bytes_per_particle", p_.size() ? static_cast<double>(bytes) / static_cast<double>(p_.size()) : 0},
           {"runtime_guard", {{"interval_steps", scene_.native.guard_interval},
                              {"max_overlap_fraction", limits_.max_overlap_fraction},

@@ -42,7 +42,7 @@ for w in $widths; do
 import json, sys
 j = json.loads(sys.argv[1])
 print(f"{j['particles']:<9} {j['threads']:<7} {j['ns_per_particle_step']['min']:<22.2f} "
-      f"{j['ns_per_particle_step_with_observers']['min']:<22.2f} {j['contacts_per_particle_step']:<10.3f} {j['host']['load_average'][0]:.2f}   {j.get('memory_bytes_per_particle', float('nan')):.0f} B/particle")
+      f"{j['ns_per_particle_step_with_observers']['min']:<22.2f} {j['contacts_per_particle_step']:<10.4f} {j['host']['load_average'][0]:.2f}   {j.get('memory_bytes_per_particle', float('nan')):.0f} B/particle")
 PY
   done
 done

@@ -87,6 +87,12 @@ int command_bench(const BenchArgs& a) {
   };
   auto [bmin, bmed] = stats(bare);
   auto [omin, omed] = stats(obs);
+  // Over all the bare repeats (not the fastest one's): the same figures on any thread count when
+  // the backend's bits do not depend on it.
+  double contacts = 0;
+  long rebuilds = 0;
+  for (const Timing& t : bare) contacts += t.contacts_per_particle_step / a.repeat, rebuilds += t.rebuilds;
+  const double rebuilds_per_repeat = static_cast<double>(rebuilds) / a.repeat;
   nlohmann::json host = host_info();
   nlohmann::json out = {{"backend", entry.name},
                         {"spec", file},
@@ -102,8 +108,8 @@ int command_bench(const BenchArgs& a) {
                         {"observer_overhead", omin.ns_per_particle_step / bmin.ns_per_particle_step - 1},
                         {"us_per_step", bmin.ns_per_particle_step * n / 1000},
                         {"s_per_simulated_cycle", bmin.ns_per_particle_step * n * spc * 1e-9},
-                        {"contacts_per_particle_step", bmin.contacts_per_particle_step},
-                        {"neighbour_rebuilds_per_repeat", bmin.rebuilds},
+                        {"contacts_per_particle_step", contacts},
+                        {"neighbour_rebuilds_per_repeat", rebuilds_per_repeat},
                         {"host", host},
                         {"memory_bytes_per_particle", backend->active().value("memory_bytes_per_particle", 0.0)},
                         {"build", SHAKER_BUILD_FLAGS},
@@ -119,8 +125,8 @@ int command_bench(const BenchArgs& a) {
               bmin.ns_per_particle_step * n * spc * 1e-9);
   std::printf("  with the spec's observers min %.2f  median %.2f   (overhead %+.1f %%)\n", omin.ns_per_particle_step,
               omed.ns_per_particle_step, 100 * (omin.ns_per_particle_step / bmin.ns_per_particle_step - 1));
-  std::printf("  contacts per particle-step %.3f, neighbour rebuilds per repeat %ld\n", bmin.contacts_per_particle_step,
-              bmin.rebuilds);
+  std::printf("  contacts per particle-step %.4f, neighbour rebuilds per repeat %.1f (means over the repeats)\n", contacts,
+              rebuilds_per_repeat);
   if (out["memory_bytes_per_particle"].get<double>() > 0)
     std::printf("  memory %.0f bytes per particle\n", out["memory_bytes_per_particle"].get<double>());
   std::printf("  load average %s, build: %s\n", host.value("load_average", nlohmann::json::array()).dump().c_str(),

@@ -126,7 +126,7 @@ void KickDrift(benchmark::State& state) {
   std::vector<double> xr = p.x, yr = p.y;
   for (auto _ : state) {
     bool moved = kick_drift<true>(0, n, 1.75e-6, 3.5e-6, p.x.data(), p.y.data(), p.vx.data(), p.vy.data(), p.fx.data(),
-                                  p.fy.data(), p.inv_m.data(), xr.data(), yr.data(), 1e-8);
+                                  p.fy.data(), p.inv_m.data(), p.m.data(), 9.81, xr.data(), yr.data(), 1e-8);
     benchmark::DoNotOptimize(moved);
   }
   state.counters["ns_per_particle"] = per_particle(n);
