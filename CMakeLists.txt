@@ -44,13 +44,14 @@ if(SHAKER_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
 
-# Build provenance recorded in every result.json.
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE SHAKER_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SHAKER_GIT_DESCRIBE)
-  set(SHAKER_GIT_DESCRIBE "unknown")
-endif()
+# Build provenance recorded in every result.json: `git describe` at each build (see
+# cmake/git_describe.cmake), and the compiler and flags.
+set(SHAKER_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(shaker_git_describe
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${SHAKER_GENERATED_DIR}/shaker_git_describe.h
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_describe.cmake
+  BYPRODUCTS ${SHAKER_GENERATED_DIR}/shaker_git_describe.h
+  COMMENT "git describe")
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 set(SHAKER_BUILD_FLAGS "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}")
 if(SHAKER_SANITIZE)

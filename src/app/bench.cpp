@@ -15,6 +15,7 @@
 #include "run/measure_loop.h"
 #include "run/run.h"
 #include "scene/scene_json.h"
+#include "util/build_info.h"
 #include "util/numerical_error.h"
 #include "util/spec_error.h"
 
@@ -113,7 +114,7 @@ int command_bench(const BenchArgs& a) {
                         {"host", host},
                         {"memory_bytes_per_particle", backend->active().value("memory_bytes_per_particle", 0.0)},
                         {"build", SHAKER_BUILD_FLAGS},
-                        {"version", SHAKER_GIT_DESCRIBE}};
+                        {"version", git_describe()}};
   if (a.json) {
     std::cout << out.dump(2) << "\n";
     return kExitOk;

@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/precision_command.h"
 #include "app/stability_command.h"
+#include "util/build_info.h"
 #include "util/numerical_error.h"
 #include "util/spec_error.h"
 
@@ -15,7 +16,7 @@ namespace shaker {
 
 int cli_main(int argc, char** argv) {
   CLI::App app{"shaker: simulate and compare vibrated granular beds (native soft-sphere DEM and Box2D)"};
-  app.set_version_flag("--version", std::string("shaker ") + SHAKER_VERSION + " (" + SHAKER_GIT_DESCRIBE + ")");
+  app.set_version_flag("--version", std::string("shaker ") + SHAKER_VERSION + " (" + git_describe() + ")");
   app.require_subcommand(1);
   app.footer("Exit status: 0 ok, 1 internal error, 2 bad input, 3 numerical failure detected.");
 

@@ -19,6 +19,7 @@
 #include "app/contact_precision.h"
 #include "report/atomic_write.h"
 #include "run/run.h"
+#include "util/build_info.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -227,7 +228,7 @@ int command_precision(const PrecisionArgs& a) {
                 {"csv", csv.string()},
                 {"host", host_info()},
                 {"build", SHAKER_BUILD_FLAGS},
-                {"version", SHAKER_GIT_DESCRIBE}};
+                {"version", git_describe()}};
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }

@@ -20,6 +20,7 @@
 #include "report/atomic_write.h"
 #include "run/run.h"
 #include "scene/scene_json.h"
+#include "util/build_info.h"
 #include "util/run_jobs.h"
 #include "util/spec_error.h"
 
@@ -208,7 +209,7 @@ int command_stability(const StabilityArgs& a) {
   for (auto& r : records) list.push_back(r);
   nlohmann::json counts = report::stability_counts(list);
   nlohmann::json doc = {{"description", spec.description}, {"spec", a.spec}, {"counts", counts}, {"cases", list},
-                        {"host", host_info()}, {"version", SHAKER_GIT_DESCRIBE}};
+                        {"host", host_info()}, {"version", git_describe()}};
   // Partial runs (--only) write their summary under another name, so that the full map is never
   // overwritten by a subset.
   const std::string stem = a.only.empty() ? "stability" : "stability_subset";

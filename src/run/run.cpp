@@ -13,6 +13,7 @@
 #include "report/atomic_write.h"
 #include "run/measure_loop.h"
 #include "run/progress.h"
+#include "util/build_info.h"
 
 namespace shaker {
 
@@ -189,7 +190,7 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
   r["active"]["observers"] = names;
   r["seed"] = scene.seed;
   r["threads"] = opt.threads;
-  r["version"] = SHAKER_GIT_DESCRIBE;
+  r["version"] = git_describe();
   r["build"] = SHAKER_BUILD_FLAGS;
   r["host"] = host;
   r["wall_time_s"] = wall;
