@@ -66,6 +66,7 @@ class NativeBackend final : public Backend {
   void fail_at_rebuild();
   void sort_spatially();
   void apply_pending_kick();
+  void second_half_kick(std::size_t i0, std::size_t i1);
   bool first_half(std::size_t i0, std::size_t i1, bool pending);
   bool first_half_fused(int thread);
   bool first_half_boundary();
@@ -96,6 +97,7 @@ class NativeBackend final : public Backend {
   int threads_ = 1;
   std::vector<WallLoadLog> thread_loads_;      ///< per thread (threads > 1), summed in thread order
   std::vector<long> thread_contacts_;
+  std::vector<GuardScreen> thread_screens_;    ///< per thread, its rows' guard screen on a guard step
   /// Per thread, whether its first half moved a particle past skin/2: two sets, by the parity of
   /// the step the first half belongs to. A thread fusing the next step's first half writes while
   /// a slower one may still read this step's flags (see advance_threads).
@@ -188,6 +190,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   limits_.energy_scale = ke0 + 0.5 * mass * aw * aw + mass * s.gravity * std::max(top, s.particles.d_mean());
   if (threads_ > 1) {
     thread_loads_.resize(static_cast<std::size_t>(threads_));
+    thread_screens_.resize(static_cast<std::size_t>(threads_));
     deferred_xi_.resize(static_cast<std::size_t>(threads_));
     share_.assign(static_cast<std::size_t>(threads_), 1.0 / threads_);
     clock_.resize(static_cast<std::size_t>(threads_));
@@ -585,13 +588,24 @@ void NativeBackend::advance_threads(long steps, const std::function<void()>& aft
       const bool fuse = s + 1 < steps && steps_ % guard != 0;  // steps_ changes in the single below only
       if (fuse) moved_flags(steps_ + 1)[ut] = first_half_fused(t);
       clock_[ut].busy_s += omp_get_wtime() - busy_from;
+      const bool guard_step = steps_ % guard == 0;  // never fused
 #pragma omp barrier
+      if (guard_step) {  // each thread kicks and screens its rows (end_step on one thread)
+        second_half_kick(row_split_[ut], row_split_[ut + 1]);
+        thread_screens_[ut] = screen_guards(p_, nl_, g_, limits_, row_split_[ut], row_split_[ut + 1]);
+#pragma omp barrier
+      }
 #pragma omp single
       {
         gather_thread_results();
         if (fuse) {
           moved_flags(steps_ + 1)[0] |= static_cast<std::uint8_t>(first_half_boundary());
           kick_pending_ = false;  // it went into the next step's first half
+        } else if (guard_step) {
+          kick_pending_ = false;
+          GuardScreen screen;
+          for (const GuardScreen& part : thread_screens_) screen.merge(part);
+          if (auto f = decide_guards(screen, p_, nl_, g_, limits_, steps_, id_)) failure_ = f;
         } else {
           end_step();
         }
@@ -618,7 +632,12 @@ void NativeBackend::advance_threads(long steps, const std::function<void()>& aft
 void NativeBackend::apply_pending_kick() {
   if (!kick_pending_) return;
   kick_pending_ = false;
-  const std::size_t n = p_.size();
+  second_half_kick(0, p_.size());
+}
+
+/// The second half kick of particles [i0, i1) with the current forces (elementwise: the threads'
+/// split cannot change a bit).
+void NativeBackend::second_half_kick(std::size_t i0, std::size_t i1) {
   const double h = 0.5 * plan_.dt;
   double* vx = p_.vx.data();
   double* vy = p_.vy.data();
@@ -628,8 +647,8 @@ void NativeBackend::apply_pending_kick() {
   double* tq = p_.tq.data();  // not written (kick_rotation<false, false>)
   const double* im = p_.inv_m.data();
   const double* iI = p_.inv_I.data();
-  kick(0, n, h, vx, vy, fx, fy, im);  // elementwise: the threads' split cannot change a bit
-  if (rotation_) kick_rotation<false, false>(0, n, h, w, tq, iI);
+  kick(i0, i1, h, vx, vy, fx, fy, im);
+  if (rotation_) kick_rotation<false, false>(i0, i1, h, w, tq, iI);
 }
 
 void NativeBackend::sort_spatially() {

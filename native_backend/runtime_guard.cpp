@@ -102,12 +102,10 @@ std::optional<NumericalFailure> find_failure(const ParticleArrays& p, const Neig
 
 }  // namespace
 
-std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
-                                             const GuardLimits& lim, long step, const std::vector<std::int32_t>& id) {
-  // A screen of the same predicates as find_failure, in loops the compiler vectorises (no early
-  // exit, no message): a healthy state, the common case, costs a few sweeps. Anything flagged is
-  // handed to find_failure, which decides and describes it exactly as before.
-  const std::size_t n = p.size();
+GuardScreen screen_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g, const GuardLimits& lim,
+                          std::size_t i0, std::size_t i1) {
+  // The same predicates as find_failure, in loops the compiler vectorises (no early exit, no
+  // message): a healthy state, the common case, costs a few sweeps.
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict vx = p.vx.data();
@@ -122,7 +120,7 @@ std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const Neig
   // The kinetic energy in vector lanes: summed in another order than kinetic_energy(), so only a
   // screen; find_failure decides with the serial sum.
 #pragma omp simd reduction(| : flagged) reduction(max : worst) reduction(+ : ke)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = i0; i < i1; ++i) {
     ke += 0.5 * mass[i] * (vx[i] * vx[i] + vy[i] * vy[i]) + (inv_I[i] > 0 ? 0.5 * w[i] * w[i] / inv_I[i] : 0.0);
     // |v| <= max is false for NaN and infinities: std::isfinite, in a form that vectorises.
     const bool finite = std::abs(x[i]) <= big && std::abs(y[i]) <= big && std::abs(vx[i]) <= big &&
@@ -137,21 +135,40 @@ std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const Neig
     const double right_frac = g.right && side ? (r[i] - (g.width - x[i])) / d : 0.0;
     worst = std::max(worst, std::max(floor_frac, std::max(left_frac, right_frac)));
   }
-  if (flagged) return find_failure(p, nl, g, lim, step, id);
-  const std::int32_t* __restrict owner = nl.owner().data();
-  const std::int32_t* __restrict partner = nl.partner().data();
-  const std::size_t m = nl.pair_count();
+  if (!flagged) {  // (non-finite positions would make the overlaps meaningless)
+    const std::int32_t* __restrict owner = nl.owner().data();
+    const std::int32_t* __restrict partner = nl.partner().data();
+    const auto k0 = static_cast<std::size_t>(nl.row_start()[i0]), k1 = static_cast<std::size_t>(nl.row_start()[i1]);
 #pragma omp simd reduction(max : worst)
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::int32_t i = owner[k], j = partner[k];
-    const double dx = x[i] - x[j], dy = y[i] - y[j];
-    const double delta = r[i] + r[j] - std::sqrt(dx * dx + dy * dy);
-    worst = std::max(worst, delta / (2 * std::min(r[i], r[j])));
+    for (std::size_t k = k0; k < k1; ++k) {
+      const std::int32_t i = owner[k], j = partner[k];
+      const double dx = x[i] - x[j], dy = y[i] - y[j];
+      const double delta = r[i] + r[j] - std::sqrt(dx * dx + dy * dy);
+      worst = std::max(worst, delta / (2 * std::min(r[i], r[j])));
+    }
   }
-  if (worst > lim.max_overlap_fraction) return find_failure(p, nl, g, lim, step, id);
-  // The margin covers the two sums' different rounding (relative n eps, ~1e-12 at 64k particles).
-  if (lim.energy_scale > 0 && ke > (1 - 1e-9) * lim.ke_factor * lim.energy_scale) return find_failure(p, nl, g, lim, step, id);
+  return {flagged != 0, worst, ke};
+}
+
+void GuardScreen::merge(const GuardScreen& o) {
+  flagged = flagged || o.flagged;
+  worst = std::max(worst, o.worst);
+  ke += o.ke;
+}
+
+std::optional<NumericalFailure> decide_guards(const GuardScreen& screen, const ParticleArrays& p, const NeighbourList& nl,
+                                              const WallGeometry& g, const GuardLimits& lim, long step,
+                                              const std::vector<std::int32_t>& id) {
+  // The margin covers the screen's different rounding of the energy sum (relative n eps, ~1e-12
+  // at 64k particles): anything near a limit goes to find_failure, which decides exactly as before.
+  const bool energy = lim.energy_scale > 0 && screen.ke > (1 - 1e-9) * lim.ke_factor * lim.energy_scale;
+  if (screen.flagged || screen.worst > lim.max_overlap_fraction || energy) return find_failure(p, nl, g, lim, step, id);
   return std::nullopt;
+}
+
+std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
+                                             const GuardLimits& lim, long step, const std::vector<std::int32_t>& id) {
+  return decide_guards(screen_guards(p, nl, g, lim, 0, p.size()), p, nl, g, lim, step, id);
 }
 
 }  // namespace shaker::native

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "app/backend_table.h"
@@ -44,6 +45,7 @@ TEST(NativeBlowUp, StiffnessTimesAThousandPastTheCheckStopsWithAGuard) {
   }
   Scene s = parse_scene(spec);
   s.allow_unstable = true;
+  std::optional<NumericalFailure> on_one_thread;
   for (int threads : {1, 2}) {  // on two threads the rebuild runs inside the step's parallel region
     SCOPED_TRACE(threads);
     auto b = find_backend("native", "backend").create(s, threads);
@@ -64,6 +66,12 @@ TEST(NativeBlowUp, StiffnessTimesAThousandPastTheCheckStopsWithAGuard) {
     EXPECT_EQ(a->failure()->step, b->failure()->step);
     EXPECT_EQ(a->steps_taken(), stopped_at);
     EXPECT_EQ(calls, stopped_at) << "after_step is called after the failed step too, then no more";
+    // The threads' bits are one thread's, and so is the failure record (kind, step, particle, value).
+    if (!on_one_thread) on_one_thread = *a->failure();
+    EXPECT_EQ(a->failure()->kind, on_one_thread->kind);
+    EXPECT_EQ(a->failure()->step, on_one_thread->step);
+    EXPECT_EQ(a->failure()->particle, on_one_thread->particle);
+    EXPECT_EQ(a->failure()->message, on_one_thread->message);
   }
 }
 
