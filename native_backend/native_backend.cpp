@@ -126,7 +126,7 @@ class NativeBackend final : public Backend {
   };
   std::vector<double> share_;
   std::vector<ThreadClock> clock_;
-  long window_steps_ = 0;
+  long window_end_ = 0;  ///< the step that ends the current balance window
   long resplits_ = 0;
   bool ahead_ = false;                         ///< inside advance: the particles are already in the next step
   long split_build_ = -1;                      ///< NeighbourList::rebuilds() the row split was made for
@@ -306,8 +306,9 @@ bool NativeBackend::rebalance_due() {
   constexpr long kWindow = 64;
   constexpr double kSlack = 0.03;
   const ThreadSplit mode = scene_.native.thread_split;
-  if (mode == ThreadSplit::Even || ++window_steps_ < kWindow) return false;
-  window_steps_ = 0;
+  // By the step count: prepare_forces runs twice on a rebuild step.
+  if (mode == ThreadSplit::Even || steps_ < window_end_) return false;
+  window_end_ = steps_ + kWindow;
   if (mode == ThreadSplit::Scrambled) {  // shares 0.1-1.9 of even, a new cut each window
     double sum = 0;
     for (std::size_t t = 0; t < share_.size(); ++t)
@@ -483,8 +484,8 @@ void NativeBackend::mark_boundary() {
     }
   }
   // A block's rows from the first that a later block reads (the earlier_from_ are ascending).
-  for (std::size_t u = 0; u + 1 < nt; ++u)
-    if (!nl_.history().empty())
+  if (!nl_.history().empty())
+    for (std::size_t u = 0; u + 1 < nt; ++u)
       deferred_from_[u] = std::clamp(earlier_from_[u + 1], row_split_[u], row_split_[u + 1]);
   boundary_.resize(nt);
   for (std::size_t u = 0; u < nt; ++u) {
