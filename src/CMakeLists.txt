@@ -1,10 +1,11 @@
-# shaker_core: the scene, contact laws, backend interface, observers, runner and reports.
-# It never includes Box2D.
+# The layers below the backends, one library: util < scene < contact < backend < observe < run <
+# results (each may include only the layers before it; tests/architecture/layering_test.cpp
+# checks every #include). It never includes Box2D, a backend, a study or the report.
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/contact/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/backend/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/observe/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/contact/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/backend/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/observe/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cpp)
 add_library(shaker_core STATIC ${CORE_SOURCES})
 target_include_directories(shaker_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(shaker_core PUBLIC JSON_DIAGNOSTICS=1

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "app/backend_table.h"
+#include "backends/backend_table.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "observe/observer.h"
@@ -16,6 +16,7 @@
 #include "run/run.h"
 #include "scene/scene_json.h"
 #include "util/build_info.h"
+#include "util/host_info.h"
 #include "util/numerical_error.h"
 #include "util/spec_error.h"
 

@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "app/backend_table.h"
+#include "backends/backend_table.h"
 #include "app/commands.h"
 #include "app/precision_command.h"
 #include "app/stability_command.h"

@@ -7,11 +7,9 @@
 #include <mutex>
 #include <thread>
 
-#include "app/backend_table.h"
+#include "backends/backend_table.h"
 #include "app/cli.h"
 #include "app/run_summary.h"
-#include "box2d_backend/box2d_plan.h"
-#include "native_backend/native_backend.h"
 #include "run/run.h"
 #include "run/sweep.h"
 #include "scene/scene_json.h"
@@ -33,8 +31,7 @@ Scene prepare_scene(const SweepPoint& p, bool multi, bool allow_unstable) {
   try {
     Scene s = parse_scene(p.spec);
     s.allow_unstable = allow_unstable;
-    if (s.backend == "native") check_native_time_step(s);
-    if (s.backend == "box2d") (void)box2d::plan_box2d(s);  // its time-step check and derived settings
+    find_backend(s.backend, "/backend").check_scene(s);  // e.g. the time-step bound
     return s;
   } catch (const SpecError& e) {
     if (!multi) throw;

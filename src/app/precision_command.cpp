@@ -14,12 +14,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/backend_table.h"
+#include "backends/backend_table.h"
 #include "app/cli.h"
-#include "app/contact_precision.h"
-#include "report/atomic_write.h"
+#include "study/precision/contact_precision.h"
+#include "study/precision/precision_outputs.h"
+#include "util/atomic_write.h"
 #include "run/run.h"
 #include "util/build_info.h"
+#include "util/host_info.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -28,115 +30,11 @@ namespace {
 
 using nlohmann::json;
 
-const double kEpsilons[] = {1e-2, 1e-3};
-const char* const kTimeToErrorCase = "normal_pair";
-
-std::string num(double x, const char* fmt = "%.10g") {
-  if (!std::isfinite(x)) return "n/a";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, fmt, x);
-  return buf;
-}
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string q = "\"";
-  for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return q + "\"";
-}
-
-json num_json(double x) { return std::isfinite(x) ? json(x) : json("n/a"); }
-
-/// The cheapest (fewest steps) setting of `case_name` whose |e error| is below eps.
-struct TimeToError {
-  std::string backend;
-  double eps = 0;
-  const PrecisionRow* row = nullptr;  ///< null: not reached
-};
-
-TimeToError time_to_error(const std::vector<PrecisionRow>& rows, const std::string& backend, double eps) {
-  TimeToError t{backend, eps, nullptr};
-  for (const auto& r : rows) {
-    if (r.backend != backend || r.case_name != kTimeToErrorCase) continue;
-    const PrecisionQuantity* e = r.find("e");
-    if (!e || !(std::abs(e->rel_error) < eps)) continue;
-    if (!t.row || r.steps < t.row->steps) t.row = &r;
-  }
-  return t;
-}
-
-std::string eps_label(double eps) { return num(eps, "%.0e"); }
-
-std::string csv_text(const std::vector<PrecisionRow>& rows, const std::vector<TimeToError>& tte) {
-  std::string s =
-      "backend,case,setting,fraction_of_t_c,dt_s,quantity,unit,measured,sd_over_phases,closed_form,rel_error,"
-      "phases,steps,contact_steps_per_impact,wall_time_s,note\n";
-  for (const auto& r : rows)
-    for (const auto& q : r.quantities)
-      s += r.backend + "," + r.case_name + "," + r.setting + "," + num(r.fraction) + "," + num(r.dt_s) + "," + q.name +
-           "," + q.unit + "," + num(q.measured) + "," + num(q.sd) + "," + num(q.closed_form) + "," +
-           num(q.rel_error) + "," + std::to_string(r.phases) + "," + std::to_string(r.steps) + "," +
-           num(r.contact_steps) + "," + num(r.wall_time_s) + "," + csv_field(q.note) + "\n";
-  for (const auto& t : tte) {
-    const std::string q = "time_to_e_error_below_" + eps_label(t.eps);
-    const std::string note = std::string("cheapest setting (fewest steps) with |e error| < eps on ") +
-                             kTimeToErrorCase + "; measured = its wall time; closed_form column = eps";
-    if (!t.row) {
-      s += t.backend + "," + kTimeToErrorCase + ",not reached,n/a,n/a," + q + ",s,not reached,n/a," + num(t.eps) +
-           ",n/a,n/a,n/a,n/a,not reached," + csv_field(note) + "\n";
-      continue;
-    }
-    const PrecisionRow& r = *t.row;
-    s += t.backend + "," + kTimeToErrorCase + "," + r.setting + "," + num(r.fraction) + "," + num(r.dt_s) + "," + q +
-         ",s," + num(r.wall_time_s) + ",n/a," + num(t.eps) + "," + num(r.find("e")->rel_error) + "," +
-         std::to_string(r.phases) + "," + std::to_string(r.steps) + "," + num(r.contact_steps) + "," +
-         num(r.wall_time_s) + "," + csv_field(note) + "\n";
-  }
-  return s;
-}
-
-json rows_json(const std::vector<PrecisionRow>& rows) {
-  json out = json::array();
-  for (const auto& r : rows) {
-    json q = json::object();
-    for (const auto& x : r.quantities) {
-      q[x.name] = {{"measured", x.measured}, {"sd_over_phases", x.sd}, {"closed_form", num_json(x.closed_form)},
-                   {"rel_error", num_json(x.rel_error)}, {"unit", x.unit}};
-      if (!x.note.empty()) q[x.name]["note"] = x.note;
-    }
-    out.push_back({{"backend", r.backend}, {"case", r.case_name}, {"setting", r.setting},
-                   {"fraction_of_t_c", r.fraction}, {"dt_s", r.dt_s}, {"phases", r.phases}, {"steps", r.steps},
-                   {"contact_steps_per_impact", r.contact_steps}, {"wall_time_s", r.wall_time_s},
-                   {"quantities", q}});
-  }
-  return out;
-}
-
-json tte_json(const std::vector<TimeToError>& tte) {
-  json out = json::array();
-  for (const auto& t : tte) {
-    json j = {{"backend", t.backend}, {"case", kTimeToErrorCase}, {"quantity", "e"}, {"eps", t.eps},
-              {"reached", t.row != nullptr}};
-    if (t.row) {
-      j["setting"] = t.row->setting;
-      j["fraction_of_t_c"] = t.row->fraction;
-      j["dt_s"] = t.row->dt_s;
-      j["steps"] = t.row->steps;
-      j["wall_time_s"] = t.row->wall_time_s;
-      j["rel_error"] = t.row->find("e")->rel_error;
-    } else {
-      j["wall_time_s"] = "not reached";
-    }
-    out.push_back(j);
-  }
-  return out;
-}
-
 /// "measured (error)" for a Markdown cell; "" when the row has no such quantity.
 std::string cell(const PrecisionRow& r, const char* name, const char* fmt = "%.5g") {
   const PrecisionQuantity* q = r.find(name);
   if (!q) return "";
-  return num(q->measured, fmt) + " (" + num(q->rel_error, "%+.1e") + ")";
+  return precision_number(q->measured, fmt) + " (" + precision_number(q->rel_error, "%+.1e") + ")";
 }
 
 void print_markdown(const std::vector<PrecisionRow>& rows, const std::vector<TimeToError>& tte,
@@ -175,12 +73,13 @@ void print_markdown(const std::vector<PrecisionRow>& rows, const std::vector<Tim
     else
       std::printf("| %s | %s | not reached | | not reached |\n", t.backend.c_str(), eps_label(t.eps).c_str());
   }
-  if (settings.contains("box2d")) {
-    const json& b = settings["box2d"];
-    std::printf("\nBox2D: e_pp = %s, e_pw = %s (%s). Restitution threshold %s m/s, not set explicitly (%s); "
+  for (const BackendEntry& entry : backend_table()) {
+    if (!entry.rigid || !settings.contains(entry.name)) continue;
+    const json& b = settings[entry.name];
+    std::printf("\n%s: e_pp = %s, e_pw = %s (%s). Restitution threshold %s m/s, not set explicitly (%s); "
                 "the slowest normal impact here is 0.0889 m/s. t_c is not defined for rigid impulse contacts: "
                 "contact steps x dt is reported, its error is n/a.\n",
-                b["restitution_pp"].dump().c_str(), b["restitution_pw"].dump().c_str(),
+                entry.display_name.c_str(), b["restitution_pp"].dump().c_str(), b["restitution_pw"].dump().c_str(),
                 b["restitution_source"].get<std::string>().c_str(), b["restitution_threshold_m_s"].dump().c_str(),
                 b["restitution_threshold_source"].get<std::string>().c_str());
   }
@@ -209,17 +108,17 @@ int command_precision(const PrecisionArgs& a) {
   }
   std::vector<TimeToError> tte;
   for (const BackendEntry* b : backends)
-    for (double eps : kEpsilons) tte.push_back(time_to_error(rows, b->name, eps));
+    for (double eps : kPrecisionEpsilons) tte.push_back(time_to_error(rows, b->name, eps));
 
   const std::filesystem::path dir(a.out);
   std::filesystem::create_directories(dir);
   const std::filesystem::path csv = dir / "contact_precision.csv";
-  write_file_atomic(csv, csv_text(rows, tte));
+  write_file_atomic(csv, precision_csv(rows, tte));
 
   const json closed = precision_closed_forms();
   if (a.json) {
-    json out = {{"rows", rows_json(rows)},
-                {"time_to_error", tte_json(tte)},
+    json out = {{"rows", precision_rows_json(rows)},
+                {"time_to_error", time_to_error_json(tte)},
                 {"closed_forms", closed},
                 {"backend_settings", settings},
                 {"repeat", a.repeat},

@@ -72,10 +72,25 @@ class Backend {
   virtual long neighbour_rebuilds() const { return 0; }
 };
 
-/// One row of the backend table.
+/// Which accuracy knob of its backend a run's spec sets, and to what (the work-precision study).
+/// A run on the backend's step ladder (time step or steps per cycle only) has `ladder` set and a
+/// `fineness` that grows as the step shrinks; the others are knob points off the ladder.
+struct AccuracySetting {
+  std::string knob, value;   ///< e.g. "dt", "t_c/10"; "steps per cycle", "2000"
+  std::string short_label;   ///< plot label ("it 4/2")
+  bool ladder = false;
+  double fineness = 0;       ///< ladder order: larger is finer
+  double fraction = 0;       ///< dt / t_c where the spec sets it (0: not set)
+};
+
+/// One row of the backend table: how to create the backend and everything a caller would otherwise
+/// decide by comparing its name.
 struct BackendEntry {
   std::string name;
+  std::string display_name;  ///< in tables and figures ("native", "Box2D")
   std::string description;
+  /// Rigid bodies with impulse contacts (no overlap, no contact duration), as opposed to soft spheres.
+  bool rigid = false;
   std::unique_ptr<Backend> (*create)(const Scene&, int threads);
   /// Effective settings and derived values this backend would use (printed by validate).
   nlohmann::json (*describe)(const Scene&);
@@ -83,6 +98,16 @@ struct BackendEntry {
   std::vector<std::string> (*ignored_fields)(const Scene&);
   /// JSON pointers of the spec's leaves this backend uses; with ignored_fields a partition of the leaves.
   std::vector<std::string> (*used_fields)(const Scene&);
+  /// Everything checkable before a run (the time-step bound, derived settings); throws SpecError.
+  void (*check_scene)(const Scene&);
+  /// Sets the spec's time step to `fraction` of a contact time `t_c` (s): the backend's own
+  /// time-step knob (the native one derives t_c from the spec's materials itself).
+  void (*set_time_step_fraction)(nlohmann::json& spec, double fraction, double t_c);
+  /// The same scene at half the step of a run that used `dt` (s) and `steps_per_cycle`.
+  nlohmann::json (*half_step)(const nlohmann::json& spec, double dt, long steps_per_cycle);
+  /// The accuracy setting a run's source spec makes (`contact_model`, `steps_per_cycle`: the run's).
+  AccuracySetting (*accuracy_setting)(const nlohmann::json& source_spec, const std::string& contact_model,
+                                      double steps_per_cycle);
 };
 
 }  // namespace shaker

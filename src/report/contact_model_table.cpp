@@ -1,6 +1,6 @@
 #include "report/contact_model_table.h"
 
-#include "report/format.h"
+#include "results/format.h"
 
 namespace shaker::report {
 

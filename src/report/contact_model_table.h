@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "report/point_values.h"
-#include "report/result_set.h"
-#include "report/table.h"
+#include "results/point_values.h"
+#include "results/result_set.h"
+#include "util/table.h"
 
 namespace shaker::report {
 

@@ -6,8 +6,8 @@
 #include <map>
 #include <sstream>
 
-#include "report/format.h"
-#include "report/point_values.h"
+#include "results/format.h"
+#include "results/point_values.h"
 
 namespace shaker::report {
 

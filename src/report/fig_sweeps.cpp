@@ -3,9 +3,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "report/format.h"
-#include "report/point_values.h"
-#include "report/sweep_series.h"
+#include "results/format.h"
+#include "results/point_values.h"
+#include "results/sweep_series.h"
 
 namespace shaker::report {
 

@@ -8,7 +8,7 @@
 
 #include "report/figure.h"
 #include "report/gnuplot_svg.h"
-#include "report/result_set.h"
+#include "results/result_set.h"
 
 namespace shaker::report {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "report/table.h"
+#include "util/table.h"
 
 namespace shaker::report {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "report/report_content.h"
-#include "report/table.h"
+#include "util/table.h"
 
 namespace shaker::report {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "report/table.h"
+#include "util/table.h"
 
 namespace shaker::report {
 

@@ -1,12 +1,12 @@
 #include "report/report.h"
 
-#include "report/atomic_write.h"
-#include "report/claims.h"
+#include "util/atomic_write.h"
+#include "study/claims/claims.h"
 #include "report/gnuplot_svg.h"
 #include "report/html_report.h"
 #include "report/markdown_report.h"
 #include "report/report_content.h"
-#include "report/result_set.h"
+#include "results/result_set.h"
 #include "util/spec_error.h"
 
 namespace shaker::report {

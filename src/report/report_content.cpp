@@ -7,8 +7,8 @@
 #include "report/fig_displacement.h"
 #include "report/fig_phase.h"
 #include "report/fig_sweeps.h"
-#include "report/format.h"
-#include "report/point_values.h"
+#include "results/format.h"
+#include "results/point_values.h"
 
 namespace shaker::report {
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "report/claims.h"
+#include "study/claims/claims.h"
 #include "report/figure.h"
 #include "report/gnuplot_svg.h"
-#include "report/result_set.h"
-#include "report/table.h"
+#include "results/result_set.h"
+#include "util/table.h"
 #include "report/stability_section.h"
 #include "report/work_precision_section.h"
 

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/table.h"
+#include "util/table.h"
 
 namespace shaker::report {
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "report/figure.h"
-#include "report/result_set.h"
-#include "report/table.h"
+#include "results/result_set.h"
+#include "util/table.h"
 
 namespace shaker::report {
 

@@ -8,7 +8,7 @@
 
 #include "report/figure.h"
 #include "report/gnuplot_svg.h"
-#include "report/work_precision_compare.h"
+#include "study/work_precision/compare.h"
 
 namespace shaker::report {
 

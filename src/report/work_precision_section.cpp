@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "report/format.h"
-#include "report/table.h"
-#include "report/work_precision_compare.h"
+#include "results/format.h"
+#include "util/table.h"
+#include "study/work_precision/compare.h"
 #include "report/work_precision_plot.h"
 
 namespace shaker::report {
@@ -51,10 +51,10 @@ int row_of(const WpComparison& c, int run) {
 }
 
 /// The default setting's run on a backend's ladder at the reference seed, or -1.
-int default_run(const WpSet& s, const WpBackend& b, bool native) {
+int default_run(const WpSet& s, const WpBackend& b, bool reference) {
   for (int i : b.ladder) {
     const WpRun& w = s.runs[static_cast<std::size_t>(i)];
-    const bool hit = native ? std::abs(w.fraction - kNativeDefaultFraction) < 1e-9 : std::abs(w.steps_per_cycle - kBox2dDefaultStepsPerCycle) < 0.5;
+    const bool hit = reference ? std::abs(w.fraction - kNativeDefaultFraction) < 1e-9 : std::abs(w.steps_per_cycle - kBox2dDefaultStepsPerCycle) < 0.5;
     if (hit && b.is_ref_seed(s.runs, i)) return i;
   }
   return -1;
@@ -62,7 +62,7 @@ int default_run(const WpSet& s, const WpBackend& b, bool native) {
 
 std::string default_note(const WpSet& s, const std::vector<WpComparison>& cs) {
   std::string t = "**Default settings.** ";
-  const int nd = default_run(s, s.native, true), bd = default_run(s, s.box2d, false);
+  const int nd = default_run(s, s.reference, true), bd = default_run(s, s.rigid, false);
   auto about = [&](int run, const WpComparison& c) -> std::string {
     if (!c.missing.empty()) return c.label + ": not computed (" + c.missing + ").";
     if (run == c.reference) return c.label + ": it is the reference.";
@@ -148,8 +148,8 @@ WorkPrecisionSection work_precision_section(const ResultSet& rs, const Gnuplot& 
     std::vector<std::string> nrow = {c.label, c.backend, "noise floor", c.noise_source, "", "", "", "", ""};
     for (std::size_t k = 0; k < obs.size(); ++k) nrow.push_back(std::isfinite(c.noise[k]) ? fmt(c.noise[k] * obs[k].shown_scale) : "unknown");
     t.rows.push_back(nrow);
-    const WpBackend& b = c.backend == "native" ? set.native : set.box2d;
-    if (c.id != "box2d_gap" && b.replicate >= 0) csv_rows(c, set.runs[static_cast<std::size_t>(b.replicate)], "noise floor", nullptr, &c.noise);
+    const WpBackend& b = c.rigid ? set.rigid : set.reference;
+    if (!c.model_gap && b.replicate >= 0) csv_rows(c, set.runs[static_cast<std::size_t>(b.replicate)], "noise floor", nullptr, &c.noise);
     for (std::size_t r = 0; r < c.rows.size(); ++r) {
       const WpRun& w = set.runs[static_cast<std::size_t>(c.rows[r])];
       auto cells = setting_cells(c.label, w);
@@ -162,7 +162,7 @@ WorkPrecisionSection work_precision_section(const ResultSet& rs, const Gnuplot& 
     }
   }
   for (const auto& w : set.runs) {
-    const bool compared = w.same_scene && (w.backend == "native" || w.backend == "box2d");
+    const bool compared = w.same_scene && w.role != WpRole::Listed;
     if (compared) continue;
     const std::string why = !w.same_scene ? "another bed (" + w.scene_diff + ")" : "backend without a comparison";
     auto cells = setting_cells("not compared: " + why, w);

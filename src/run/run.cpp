@@ -4,16 +4,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <numbers>
-#include <thread>
 
 #include "contact/contact_law.h"
 #include "observe/observer.h"
-#include "report/atomic_write.h"
+#include "util/atomic_write.h"
 #include "run/measure_loop.h"
 #include "run/progress.h"
 #include "util/build_info.h"
+#include "util/host_info.h"
 
 namespace shaker {
 
@@ -31,21 +30,6 @@ double settled_surface_height(const ParticleState& s, double floor_y, double wid
   if (v.empty()) return 0;
   std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
   return v[v.size() / 2];
-}
-
-nlohmann::json host_info() {
-  nlohmann::json h;
-  std::ifstream cpu("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(cpu, line))
-    if (line.rfind("model name", 0) == 0) {
-      h["cpu"] = line.substr(line.find(':') + 2);
-      break;
-    }
-  double load[3] = {0, 0, 0};
-  if (getloadavg(load, 3) == 3) h["load_average"] = {load[0], load[1], load[2]};
-  h["cores"] = std::thread::hardware_concurrency();
-  return h;
 }
 
 namespace {

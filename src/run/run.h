@@ -32,7 +32,4 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& backend, const RunO
 /// the highest particle top in the column (columns with no particle are skipped).
 double settled_surface_height(const ParticleState& s, double floor_y, double width, double d_mean);
 
-/// Host facts for the record: CPU model and load average.
-nlohmann::json host_info();
-
 }  // namespace shaker

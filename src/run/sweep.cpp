@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "scene/reference_configuration.h"
 #include "scene/scene_json.h"
 #include "util/spec_error.h"
 
@@ -139,7 +140,7 @@ std::vector<SweepPoint> expand_sweep(const json& spec, const std::string& backen
   if (!backend_filter.empty()) {
     // A sweep whose points use several backends (a "backends" list, or "backend" inside cases or an
     // axis) is filtered to that backend's points; a single-backend sweep is switched to it.
-    auto backend_of = [](const SweepPoint& q) { return q.spec.value("backend", std::string("native")); };
+    auto backend_of = [](const SweepPoint& q) { return q.spec.value("backend", std::string(kReferenceBackend)); };
     bool several = false;
     for (const auto& q : points) several = several || backend_of(q) != backend_of(points.front());
     if (several) {

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/reference_configuration.h"
+
 namespace shaker {
 
 /// How mass and moment of inertia follow from the diameter.
@@ -138,13 +140,13 @@ struct Scene {
   ContainerSpec container;
   VibrationSpec vibration;
   Materials materials;
-  std::string contact_model = "paper_linear";
+  std::string contact_model = kReferenceContactModel;
   TimeStepSpec time_step;
   RunLength run;
   std::vector<std::string> observables;
   double gravity = 9.81;           ///< m/s^2, acting in -y
   std::uint64_t seed = 1;
-  std::string backend = "native";
+  std::string backend = kReferenceBackend;
   NativeSettings native;
   Box2DSettings box2d;
   bool allow_unstable = false;     ///< from the CLI (--allow-unstable), not from JSON

@@ -13,6 +13,11 @@ namespace shaker {
 
 using nlohmann::json;
 
+const std::vector<std::string>& backend_block_names() {
+  static const std::vector<std::string> names = {"native", "box2d"};
+  return names;
+}
+
 json load_json_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SpecError(path, "cannot open the spec file");
@@ -291,7 +296,7 @@ Scene parse_scene(const json& spec) {
   JsonObject root(spec, "");
   s.description = root.string("description", {}, "");
   s.seed = static_cast<std::uint64_t>(root.integer("seed", Range::closed(0, 9.007e15), 1));
-  s.backend = root.string("backend", {"native", "box2d"}, "native");
+  s.backend = root.string("backend", backend_block_names(), s.backend);
   s.gravity = root.number("gravity", Range::closed(0, 1e4), s.gravity);
   s.contact_model = root.string("contact_model", {}, s.contact_model);
   find_contact_model(s.contact_model, "/contact_model");

@@ -12,6 +12,10 @@
 namespace shaker {
 
 /// Reads a file as JSON; malformed JSON is a SpecError with the line and column.
+/// The backends whose settings block the scene schema holds (NativeSettings, Box2DSettings): the
+/// values "backend" may take. The backend table has exactly one row per name (tested).
+const std::vector<std::string>& backend_block_names();
+
 nlohmann::json load_json_file(const std::string& path);
 
 /// Applies "a.b.c=value" (value parsed as JSON, else taken as a string) to `spec`.

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/backend_table.h"
+#include "backends/backend_table.h"
 #include "scene/scene_json.h"
 #include "support/small_scenes.h"
 

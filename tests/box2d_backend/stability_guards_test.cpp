@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/backend_table.h"
+#include "backends/backend_table.h"
 #include "box2d_backend/box2d_plan.h"
 #include "scene/scene_json.h"
 #include "support/test_support.h"

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "app/backend_table.h"
+#include "backends/backend_table.h"
 #include "native_backend/neighbour_list.h"
 #include "scene/scene_json.h"
 #include "support/test_support.h"

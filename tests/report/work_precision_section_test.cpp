@@ -10,10 +10,10 @@
 #include <gtest/gtest.h>
 
 #include "report/fake_runs.h"
-#include "report/result_set.h"
-#include "report/work_precision_compare.h"
-#include "report/work_precision_errors.h"
-#include "report/work_precision_runs.h"
+#include "results/result_set.h"
+#include "study/work_precision/compare.h"
+#include "study/work_precision/errors.h"
+#include "study/work_precision/runs.h"
 #include "report/work_precision_section.h"
 #include "support/test_support.h"
 
@@ -290,12 +290,12 @@ TEST(ReportWorkPrecision, SettingsAreReadFromTheSpecNotTheDirectoryName) {
   box2d_at(8000).write(dir / "work_precision/x");
   const rp::ResultSet rs = rp::load_result_set({dir.path()}, dir / "report");
   const rp::WpSet set = rp::work_precision_runs(rs);
-  ASSERT_EQ(set.box2d.knobs.size(), 1u);
-  const auto& k = set.runs[static_cast<std::size_t>(set.box2d.knobs[0])];
+  ASSERT_EQ(set.rigid.knobs.size(), 1u);
+  const auto& k = set.runs[static_cast<std::size_t>(set.rigid.knobs[0])];
   EXPECT_EQ(k.knob, "restitution threshold [m/s]");
   EXPECT_EQ(k.value, "0.01");
   EXPECT_FALSE(k.ladder);
-  EXPECT_EQ(set.runs[static_cast<std::size_t>(set.box2d.reference)].value, "8000");
+  EXPECT_EQ(set.runs[static_cast<std::size_t>(set.rigid.reference)].value, "8000");
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
-#include "app/stability_spec.h"
+#include "study/stability/stability_spec.h"
 #include "run/sweep.h"
 #include "scene/scene_json.h"
 
