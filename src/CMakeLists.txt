@@ -4,7 +4,7 @@ file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/contact/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/backend/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/observe/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/util/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/bench/*.cpp)
 add_library(shaker_core STATIC ${CORE_SOURCES})
 target_include_directories(shaker_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(shaker_core PUBLIC JSON_DIAGNOSTICS=1

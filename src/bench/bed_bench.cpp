@@ -1,0 +1,116 @@
+#include "bench/bed_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "observe/observer.h"
+#include "run/measure_loop.h"
+#include "run/run.h"
+#include "util/build_info.h"
+#include "util/numerical_error.h"
+#include "util/spec_error.h"
+
+namespace shaker {
+
+BedBench::BedBench(const Scene& scene, const BackendEntry& entry, int threads)
+    : scene_(scene), backend_name_(entry.name), threads_(threads) {
+  if (!scene.vibration.active()) throw SpecError("/vibration", "bench needs a vibrated scene (whole cycles are timed)");
+  backend_ = entry.create(scene_, threads);
+  steps_per_cycle_ = std::lround(1.0 / scene_.vibration.frequency / backend_->dt());
+  ParticleState s;
+  backend_->read_state(s);
+  particles_ = static_cast<int>(s.size());
+  // Warm-up: settle for the spec's minimum time, then two shaken cycles.
+  backend_->advance(std::lround(std::max(scene_.run.settle.min_time, 0.05) / backend_->dt()));
+  backend_->start_vibration();
+  backend_->advance(2 * steps_per_cycle_);
+  stop_if_failed();
+}
+
+BedBench::~BedBench() = default;
+BedBench::BedBench(BedBench&&) noexcept = default;
+
+double BedBench::dt() const { return backend_->dt(); }
+
+double BedBench::memory_bytes_per_particle() const {
+  return backend_->active().value("memory_bytes_per_particle", 0.0);
+}
+
+// A run that a guard stopped is not timed: its steps would be no-ops.
+void BedBench::stop_if_failed() const {
+  if (const NumericalFailure* f = backend_->failure())
+    throw NumericalError("bench: the " + backend_name_ + " backend stopped at step " + std::to_string(f->step) + ": " +
+                         f->message);
+}
+
+CycleTiming BedBench::time_cycles(int cycles, bool with_observers) {
+  std::vector<std::unique_ptr<Observer>> observers;
+  if (with_observers) {
+    observers = make_observers(scene_);
+    RunContext ctx = make_run_context(scene_, *backend_, steps_per_cycle_, 0);
+    ctx.measure_cycles = cycles;
+    for (auto& o : observers) o->begin(ctx);
+  }
+  const long rebuilds0 = backend_->neighbour_rebuilds();
+  const auto t0 = std::chrono::steady_clock::now();
+  double contacts = 0;
+  MeasureLoop loop(*backend_, observers, steps_per_cycle_);
+  loop.run(cycles, &contacts);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stop_if_failed();
+  backend_->record_wall_loads(false);
+  CycleTiming t;
+  t.steps = cycles * steps_per_cycle_;
+  const double particle_steps = static_cast<double>(t.steps) * particles_;
+  t.ns_per_particle_step = s * 1e9 / particle_steps;
+  t.contacts_per_particle_step = contacts / particle_steps;
+  t.rebuilds = backend_->neighbour_rebuilds() - rebuilds0;
+  return t;
+}
+
+namespace {
+
+/// The fastest and the median (upper middle for an even count) of the timings.
+std::pair<double, double> min_and_median(const std::vector<CycleTiming>& v) {
+  std::vector<double> ns;
+  for (const auto& t : v) ns.push_back(t.ns_per_particle_step);
+  std::sort(ns.begin(), ns.end());
+  return {ns.front(), ns[ns.size() / 2]};
+}
+
+}  // namespace
+
+nlohmann::json bench_figures(const BedBench& bed, const std::vector<CycleTiming>& bare,
+                             const std::vector<CycleTiming>& observed, int cycles, const std::string& spec_file) {
+  const auto [bmin, bmed] = min_and_median(bare);
+  const auto [omin, omed] = min_and_median(observed);
+  // Over all the bare repeats (not the fastest one's): the same figures on any thread count when
+  // the backend's bits do not depend on it.
+  double contacts = 0;
+  long rebuilds = 0;
+  for (const CycleTiming& t : bare) contacts += t.contacts_per_particle_step / bare.size(), rebuilds += t.rebuilds;
+  const int n = bed.particles();
+  const long spc = bed.steps_per_cycle();
+  return {{"backend", bed.backend_name()},
+          {"spec", spec_file},
+          {"particles", n},
+          {"dt_s", bed.dt()},
+          {"steps_per_cycle", spc},
+          {"cycles_per_repeat", cycles},
+          {"repeats", bare.size()},
+          {"threads", bed.threads()},
+          {"ns_per_particle_step", {{"min", bmin}, {"median", bmed}}},
+          {"ns_per_particle_step_with_observers", {{"min", omin}, {"median", omed}}},
+          {"observer_overhead", omin / bmin - 1},
+          {"us_per_step", bmin * n / 1000},
+          {"s_per_simulated_cycle", bmin * n * spc * 1e-9},
+          {"contacts_per_particle_step", contacts},
+          {"neighbour_rebuilds_per_repeat", static_cast<double>(rebuilds) / bare.size()},
+          {"host", host_info()},
+          {"memory_bytes_per_particle", bed.memory_bytes_per_particle()},
+          {"build", SHAKER_BUILD_FLAGS},
+          {"version", git_describe()}};
+}
+
+}  // namespace shaker
