@@ -1,137 +1,181 @@
-// `shaker bench`: times the shaking bed over whole cycles from a warmed-up state (side-wall
-// contacts vary through the cycle, so partial cycles mislead), with and without the spec's
-// observers, and prints ns per particle-step. A benchmark, not a test: numbers depend on the machine.
+// `shaker bench`: times the shaking bed over whole cycles from a warmed-up state, with and without
+// the spec's observers, and prints ns per particle-step. A benchmark, not a test: numbers depend
+// on the machine. One configuration prints the single-bench figures; several (a sweep's points,
+// --variant sets, a --threads or --cpus list, --compare binaries) or --rounds are timed in
+// alternating rounds (src/bench/bench_rounds.h); --work-precision writes the work-precision
+// timing table (src/bench/work_precision_times.h).
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
+#include <unistd.h>
+
 #include <cstdio>
 #include <iostream>
 
 #include "app/backend_table.h"
 #include "app/cli.h"
 #include "app/commands.h"
-#include "observe/observer.h"
-#include "run/measure_loop.h"
-#include "run/run.h"
+#include "bench/bed_bench.h"
+#include "bench/bench_rounds.h"
+#include "bench/cpu_pin.h"
+#include "bench/work_precision_times.h"
+#include "report/atomic_write.h"
+#include "run/sweep.h"
 #include "scene/scene_json.h"
-#include "util/build_info.h"
-#include "util/numerical_error.h"
 #include "util/spec_error.h"
 
 namespace shaker {
 
 namespace {
 
-struct Timing {
-  double ns_per_particle_step = 0, contacts_per_particle_step = 0;
-  long steps = 0, rebuilds = 0;
-};
+/// "a=1,b=[2,3]" -> {"a=1", "b=[2,3]"}: commas inside brackets or braces belong to a value.
+std::vector<std::string> split_variant(const std::string& v) {
+  std::vector<std::string> parts(1);
+  int depth = 0;
+  for (char c : v) {
+    depth += (c == '[' || c == '{') - (c == ']' || c == '}');
+    if (c == ',' && depth == 0)
+      parts.emplace_back();
+    else
+      parts.back() += c;
+  }
+  for (const auto& p : parts)
+    if (p.find('=') == std::string::npos)
+      throw SpecError("--variant", "expected json.path=value[,json.path=value...], got \"" + v + "\"");
+  return parts;
+}
+
+bool progress_shown(const BenchArgs& a) { return !a.quiet && isatty(STDERR_FILENO); }
+
+std::vector<BenchConfiguration> configurations_of(const BenchArgs& a, const std::string& file) {
+  nlohmann::json base = load_json_file(file);
+  for (const auto& s : a.sets) apply_override(base, s);
+  const bool sweep = is_sweep(base);
+  std::vector<SweepPoint> points = expand_sweep(base, a.backend);
+  if (points.empty()) throw SpecError("--backend", "no point of the sweep uses backend \"" + a.backend + "\"");
+  std::vector<std::string> variants = a.variants.empty() ? std::vector<std::string>{""} : a.variants;
+  std::vector<int> cpus = a.cpus.empty() ? std::vector<int>{-1} : a.cpus;
+  std::vector<std::string> binaries = {""};
+  binaries.insert(binaries.end(), a.compare.begin(), a.compare.end());
+  std::vector<BenchConfiguration> list;
+  for (const auto& p : points)
+    for (const auto& v : variants)
+      for (int t : a.threads)
+        for (int cpu : cpus)
+          for (const auto& bin : binaries) {
+            BenchConfiguration c;
+            c.spec = p.spec;
+            std::vector<std::string> sets = v.empty() ? std::vector<std::string>{} : split_variant(v);
+            for (const auto& s : sets) apply_override(c.spec, s);
+            c.spec_file = file;
+            c.scene = parse_scene(c.spec);
+            c.scene.allow_unstable = a.allow_unstable;  // creating the backend runs its time-step check
+            c.backend = &find_backend(c.scene.backend, a.backend.empty() ? "/backend" : "--backend");
+            c.threads = t;
+            c.cpu = cpu;
+            c.other_binary = bin;
+            std::vector<std::string> label;
+            if (sweep) {
+              label.push_back(p.id);
+              c.identity["point"] = p.id;
+              c.identity["values"] = p.values;
+            }
+            if (!v.empty()) label.push_back(v);
+            c.identity["sets"] = sets;
+            if (a.threads.size() > 1) label.push_back("threads=" + std::to_string(t));
+            if (cpu >= 0) label.push_back("cpu=" + std::to_string(cpu));
+            c.identity["cpu"] = cpu >= 0 ? nlohmann::json(cpu) : nlohmann::json();
+            if (!a.compare.empty()) label.push_back(bin.empty() ? "this binary" : bin);
+            c.identity["binary"] = bin;
+            for (const auto& part : label) c.label += (c.label.empty() ? "" : " ") + part;
+            if (c.label.empty()) c.label = file;
+            list.push_back(std::move(c));
+          }
+  return list;
+}
+
+void emit(const BenchArgs& a, const nlohmann::json& out, const std::string& text) {
+  if (!a.out.empty()) write_file_atomic(a.out, out.dump(2) + "\n");
+  if (a.json)
+    std::cout << out.dump(2) << "\n";
+  else
+    std::cout << text;
+}
+
+/// The single-configuration bench: its figures and text are what other tools parse.
+int bench_one(const BenchArgs& a, const BenchConfiguration& c) {
+  CpuPin pin(c.cpu);
+  BedBench bed(c.scene, *c.backend, c.threads);
+  std::vector<CycleTiming> bare, obs;
+  for (int r = 0; r < a.repeat; ++r) {  // alternate, so a machine speed change hits both alike
+    bare.push_back(bed.time_cycles(a.cycles, false));
+    obs.push_back(bed.time_cycles(a.cycles, true));
+  }
+  const nlohmann::json out = bench_figures(bed, bare, obs, a.cycles, c.spec_file);
+  const int n = bed.particles();
+  const long spc = bed.steps_per_cycle();
+  const double bmin = out["ns_per_particle_step"]["min"], bmed = out["ns_per_particle_step"]["median"];
+  const double omin = out["ns_per_particle_step_with_observers"]["min"];
+  const double omed = out["ns_per_particle_step_with_observers"]["median"];
+  std::string text;
+  char line[512];
+  std::snprintf(line, sizeof line, "shaker bench: %s backend, %d particles, %ld steps/cycle, %d cycles x %d repeats, %d thread(s)\n",
+                bed.backend_name().c_str(), n, spc, a.cycles, a.repeat, c.threads);
+  text += line;
+  std::snprintf(line, sizeof line, "  ns per particle-step      min %.2f  median %.2f   (%.1f us/step, %.3f s per simulated cycle)\n",
+                bmin, bmed, bmin * n / 1000, bmin * n * spc * 1e-9);
+  text += line;
+  std::snprintf(line, sizeof line, "  with the spec's observers min %.2f  median %.2f   (overhead %+.1f %%)\n", omin, omed,
+                100 * (omin / bmin - 1));
+  text += line;
+  std::snprintf(line, sizeof line, "  contacts per particle-step %.4f, neighbour rebuilds per repeat %.1f (means over the repeats)\n",
+                out["contacts_per_particle_step"].get<double>(), out["neighbour_rebuilds_per_repeat"].get<double>());
+  text += line;
+  if (out["memory_bytes_per_particle"].get<double>() > 0) {
+    std::snprintf(line, sizeof line, "  memory %.0f bytes per particle\n", out["memory_bytes_per_particle"].get<double>());
+    text += line;
+  }
+  std::snprintf(line, sizeof line, "  load average %s, build: %s\n",
+                out["host"].value("load_average", nlohmann::json::array()).dump().c_str(), SHAKER_BUILD_FLAGS);
+  text += line;
+  emit(a, out, text);
+  return kExitOk;
+}
+
+int bench_work_precision(const BenchArgs& a) {
+  WorkPrecisionTimesOptions o;
+  o.cycles = a.cycles;
+  o.repeats = a.repeat;
+  o.force = a.force;
+  if (progress_shown(a)) o.log = [](const std::string& line) { std::cerr << line << "\n"; };
+  WorkPrecisionTimesOutcome r = write_work_precision_times(a.work_precision, backend_table(), o);
+  std::cout << "benched " << r.benched << " point(s), kept " << r.kept << ", skipped " << r.skipped << ": "
+            << r.file.string() << "\n";
+  return kExitOk;
+}
 
 }  // namespace
 
 int command_bench(const BenchArgs& a) {
-  std::string file = a.spec.empty() ? "experiments/baseline.json" : a.spec;
-  nlohmann::json spec = load_json_file(file);
-  for (const auto& s : a.sets) apply_override(spec, s);
-  Scene scene = parse_scene(spec);
-  scene.allow_unstable = a.allow_unstable;  // creating the backend runs its time-step check
-  if (!scene.vibration.active()) throw SpecError("/vibration", "bench needs a vibrated scene (whole cycles are timed)");
-  const BackendEntry& entry = find_backend(a.backend, "--backend");
-  auto backend = entry.create(scene, a.threads);
-  const long spc = std::lround(1.0 / scene.vibration.frequency / backend->dt());
-  const int n = [&] { ParticleState s; backend->read_state(s); return static_cast<int>(s.size()); }();
-
-  // Warm-up: settle for the spec's minimum time, then two shaken cycles.
-  backend->advance(std::lround(std::max(scene.run.settle.min_time, 0.05) / backend->dt()));
-  backend->start_vibration();
-  backend->advance(2 * spc);
-  // A run that a guard stopped is not timed: its steps would be no-ops.
-  auto stop_if_failed = [&]() {
-    if (const NumericalFailure* f = backend->failure())
-      throw NumericalError("bench: the " + entry.name + " backend stopped at step " + std::to_string(f->step) + ": " + f->message);
-  };
-  stop_if_failed();
-
-  auto time_cycles = [&](bool with_observers) {
-    std::vector<std::unique_ptr<Observer>> observers;
-    if (with_observers) {
-      observers = make_observers(scene);
-      RunContext ctx = make_run_context(scene, *backend, spc, 0);
-      ctx.measure_cycles = a.cycles;
-      for (auto& o : observers) o->begin(ctx);
-    }
-    long rebuilds0 = backend->neighbour_rebuilds();
-    auto t0 = std::chrono::steady_clock::now();
-    double contacts = 0;
-    MeasureLoop loop(*backend, observers, spc);
-    loop.run(a.cycles, &contacts);
-    double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    stop_if_failed();
-    backend->record_wall_loads(false);
-    Timing t;
-    t.steps = a.cycles * spc;
-    t.ns_per_particle_step = s * 1e9 / (static_cast<double>(t.steps) * n);
-    t.contacts_per_particle_step = contacts / (static_cast<double>(t.steps) * n);
-    t.rebuilds = backend->neighbour_rebuilds() - rebuilds0;
-    return t;
-  };
-
-  std::vector<Timing> bare, obs;
-  for (int r = 0; r < a.repeat; ++r) {  // alternate, so a machine speed change hits both alike
-    bare.push_back(time_cycles(false));
-    obs.push_back(time_cycles(true));
+  if (!a.work_precision.empty()) {
+    if (!a.spec.empty() || !a.variants.empty() || !a.compare.empty() || a.rounds > 0)
+      throw SpecError("--work-precision", "times the points of its directory; give no spec, --variant, --compare or --rounds");
+    return bench_work_precision(a);
   }
-  auto stats = [](std::vector<Timing> v) {
-    std::sort(v.begin(), v.end(), [](auto& x, auto& y) { return x.ns_per_particle_step < y.ns_per_particle_step; });
-    return std::pair{v.front(), v[v.size() / 2]};
-  };
-  auto [bmin, bmed] = stats(bare);
-  auto [omin, omed] = stats(obs);
-  // Over all the bare repeats (not the fastest one's): the same figures on any thread count when
-  // the backend's bits do not depend on it.
-  double contacts = 0;
-  long rebuilds = 0;
-  for (const Timing& t : bare) contacts += t.contacts_per_particle_step / a.repeat, rebuilds += t.rebuilds;
-  const double rebuilds_per_repeat = static_cast<double>(rebuilds) / a.repeat;
-  nlohmann::json host = host_info();
-  nlohmann::json out = {{"backend", entry.name},
-                        {"spec", file},
-                        {"particles", n},
-                        {"dt_s", backend->dt()},
-                        {"steps_per_cycle", spc},
-                        {"cycles_per_repeat", a.cycles},
-                        {"repeats", a.repeat},
-                        {"threads", a.threads},
-                        {"ns_per_particle_step", {{"min", bmin.ns_per_particle_step}, {"median", bmed.ns_per_particle_step}}},
-                        {"ns_per_particle_step_with_observers",
-                         {{"min", omin.ns_per_particle_step}, {"median", omed.ns_per_particle_step}}},
-                        {"observer_overhead", omin.ns_per_particle_step / bmin.ns_per_particle_step - 1},
-                        {"us_per_step", bmin.ns_per_particle_step * n / 1000},
-                        {"s_per_simulated_cycle", bmin.ns_per_particle_step * n * spc * 1e-9},
-                        {"contacts_per_particle_step", contacts},
-                        {"neighbour_rebuilds_per_repeat", rebuilds_per_repeat},
-                        {"host", host},
-                        {"memory_bytes_per_particle", backend->active().value("memory_bytes_per_particle", 0.0)},
-                        {"build", SHAKER_BUILD_FLAGS},
-                        {"version", git_describe()}};
-  if (a.json) {
-    std::cout << out.dump(2) << "\n";
-    return kExitOk;
-  }
-  std::printf("shaker bench: %s backend, %d particles, %ld steps/cycle, %d cycles x %d repeats, %d thread(s)\n",
-              entry.name.c_str(), n, spc, a.cycles, a.repeat, a.threads);
-  std::printf("  ns per particle-step      min %.2f  median %.2f   (%.1f us/step, %.3f s per simulated cycle)\n",
-              bmin.ns_per_particle_step, bmed.ns_per_particle_step, bmin.ns_per_particle_step * n / 1000,
-              bmin.ns_per_particle_step * n * spc * 1e-9);
-  std::printf("  with the spec's observers min %.2f  median %.2f   (overhead %+.1f %%)\n", omin.ns_per_particle_step,
-              omed.ns_per_particle_step, 100 * (omin.ns_per_particle_step / bmin.ns_per_particle_step - 1));
-  std::printf("  contacts per particle-step %.4f, neighbour rebuilds per repeat %.1f (means over the repeats)\n", contacts,
-              rebuilds_per_repeat);
-  if (out["memory_bytes_per_particle"].get<double>() > 0)
-    std::printf("  memory %.0f bytes per particle\n", out["memory_bytes_per_particle"].get<double>());
-  std::printf("  load average %s, build: %s\n", host.value("load_average", nlohmann::json::array()).dump().c_str(),
-              SHAKER_BUILD_FLAGS);
+  if (a.force) throw SpecError("--force", "only with --work-precision");
+  const std::string file = a.spec.empty() ? "experiments/baseline.json" : a.spec;
+  std::vector<BenchConfiguration> configurations = configurations_of(a, file);
+  if (configurations.size() == 1 && a.rounds == 0) return bench_one(a, configurations.front());
+
+  BenchRoundsOptions o;
+  o.rounds = std::max(a.rounds, 1);
+  o.repeats = a.rounds > 0 && !a.repeat_given ? 1 : a.repeat;  // rounds, not repeats, are the samples
+  o.cycles = a.cycles;
+  o.allow_unstable = a.allow_unstable;
+  if (progress_shown(a))
+    o.on_start = [&](int r, const BenchConfiguration& c) {
+      std::cerr << "round " << r + 1 << "/" << o.rounds << ": " << c.label << "\n";
+    };
+  const nlohmann::json out = run_bench_rounds(configurations, o);
+  emit(a, out, format_bench_rounds(out));
   return kExitOk;
 }
 

@@ -25,10 +25,11 @@ int cli_main(int argc, char** argv) {
 
   RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "Run a scene or an experiment sweep and write result.json per point");
-  run_cmd->add_option("spec", run.spec, "Spec file (JSON, SI units)")->required();
+  run_cmd->add_option("spec", run.spec, "Spec file (JSON, SI units), or a suite of experiments (experiments/suite.json)")
+      ->required();
   run_cmd->add_option("--backend", run.backend, "Backend, overriding the spec's (the backend switch)")
       ->check(CLI::IsMember(backend_names));
-  run_cmd->add_option("--out", run.out, "Output directory")->capture_default_str();
+  auto* run_out = run_cmd->add_option("--out", run.out, "Output directory (a suite: default its tier's)")->capture_default_str();
   run_cmd->add_option("--set", run.sets, "Override a spec field: json.path=value (repeatable)");
   run_cmd->add_option("--seed", run.seed, "Seed, overriding the spec's");
   run_cmd->add_option("--threads", run.threads, "Threads per run (native backend)")->check(CLI::Range(1, 256));
@@ -37,6 +38,9 @@ int cli_main(int argc, char** argv) {
   run_cmd->add_flag("--dry-run", run.dry_run, "List the sweep's points and exit");
   run_cmd->add_flag("--quiet", run.quiet, "No progress on stderr");
   run_cmd->add_flag("--allow-unstable", run.allow_unstable, "Run a time step above the stable bound");
+  run_cmd->add_option("--tier", run.tier, "A suite's tier (default full)");
+  run_cmd->add_option("--only", run.only, "A suite's experiments to run: name[,name...] (default: all)");
+  run_cmd->add_flag("--no-report", run.no_report, "A suite: do not regenerate the report");
 
   ValidateArgs val;
   auto* val_cmd = app.add_subcommand("validate", "Check a spec and print it resolved (defaults and derived values)");
@@ -45,16 +49,36 @@ int cli_main(int argc, char** argv) {
   val_cmd->add_option("--backend", val.backend, "Resolve for this backend only")->check(CLI::IsMember(backend_names));
 
   BenchArgs bench;
-  auto* bench_cmd = app.add_subcommand("bench", "Time the shaking bed: ns per particle-step");
-  bench_cmd->add_option("spec", bench.spec, "Spec (default experiments/baseline.json)");
-  bench_cmd->add_option("--backend", bench.backend, "Backend")->check(CLI::IsMember(backend_names));
+  auto* bench_cmd = app.add_subcommand("bench", "Time the shaking bed: ns per particle-step (one configuration, or several in alternating rounds)");
+  bench_cmd->add_option("spec", bench.spec, "Spec or sweep (default experiments/baseline.json); a sweep is timed point by point");
+  bench_cmd->add_option("--backend", bench.backend, "Backend (default: the spec's)")->check(CLI::IsMember(backend_names));
   bench_cmd->add_option("--cycles", bench.cycles, "Measured cycles per repeat")->check(CLI::Range(1, 100000));
-  bench_cmd->add_option("--repeat", bench.repeat, "Repeats")->check(CLI::Range(1, 1000));
-  bench_cmd->add_option("--threads", bench.threads, "Threads")->check(CLI::Range(1, 256));
+  auto* repeat_opt = bench_cmd->add_option("--repeat", bench.repeat, "Repeats (per round with --rounds: default 1)")
+                         ->check(CLI::Range(1, 1000));
+  bench_cmd->add_option("--threads", bench.threads, "Threads, or a list (1,2): one configuration each")
+      ->delimiter(',')
+      ->allow_extra_args(false)
+      ->check(CLI::Range(1, 256));
   bench_cmd->add_option("--set", bench.sets, "Override a spec field: json.path=value (repeatable)");
+  bench_cmd->add_option("--variant", bench.variants,
+                        "A configuration: overrides json.path=value[,json.path=value...] (repeatable)")
+      ->allow_extra_args(false);
+  bench_cmd->add_option("--cpus", bench.cpus, "Pin each configuration to each of these CPUs in turn (0,1)")
+      ->delimiter(',')
+      ->allow_extra_args(false)
+      ->check(CLI::Range(0, 4095));
+  bench_cmd->add_option("--rounds", bench.rounds, "Alternating rounds of every configuration")->check(CLI::Range(1, 1000));
+  bench_cmd->add_option("--compare", bench.compare,
+                        "Another shaker binary, timed by its `bench --json` in the same rounds (repeatable)")
+      ->allow_extra_args(false)
+      ->check(CLI::ExistingFile);
+  bench_cmd->add_option("--out", bench.out, "Also write the JSON to this file (atomically)");
+  bench_cmd->add_option("--work-precision", bench.work_precision,
+                        "Time every finished point of this work-precision directory into DIR/bench_times.json");
+  bench_cmd->add_flag("--force", bench.force, "With --work-precision: re-time points already in bench_times.json");
   bench_cmd->add_flag("--json", bench.json, "Print the figures as JSON");
+  bench_cmd->add_flag("--quiet", bench.quiet, "No progress on stderr");
   bench_cmd->add_flag("--allow-unstable", bench.allow_unstable, "Time a step above the stable bound (native) or the step guard (Box2D)");
-
 
   PrecisionArgs precision;
   auto* precision_cmd =
@@ -88,9 +112,15 @@ int cli_main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitBadInput;
   }
   try {
-    if (*run_cmd) return command_run(run);
+    if (*run_cmd) {
+      run.out_given = run_out->count() > 0;
+      return command_run(run);
+    }
     if (*val_cmd) return command_validate(val);
-    if (*bench_cmd) return command_bench(bench);
+    if (*bench_cmd) {
+      bench.repeat_given = repeat_opt->count() > 0;
+      return command_bench(bench);
+    }
     if (*report_cmd) return command_report(report);
     if (*precision_cmd) return command_precision(precision);
     if (*stability_cmd) return command_stability(stability);

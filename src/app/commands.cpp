@@ -13,6 +13,7 @@
 #include "box2d_backend/box2d_plan.h"
 #include "native_backend/native_backend.h"
 #include "run/run.h"
+#include "run/suite.h"
 #include "run/sweep.h"
 #include "scene/scene_json.h"
 #include "util/run_jobs.h"
@@ -56,6 +57,10 @@ bool finished(const std::filesystem::path& dir, const nlohmann::json& spec) {
 }  // namespace
 
 int command_run(const RunArgs& a) {
+  if (is_suite(load_json_file(a.spec))) return command_run_suite(a);
+  if (!a.tier.empty() || !a.only.empty() || a.no_report)
+    throw SpecError(!a.tier.empty() ? "--tier" : !a.only.empty() ? "--only" : "--no-report",
+                    "only for a suite of experiments (a file with an \"experiments\" list), not for " + a.spec);
   nlohmann::json spec = load_spec(a.spec, a.sets);
   if (a.seed) {
     spec.erase("seeds");

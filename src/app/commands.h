@@ -14,16 +14,24 @@ struct RunArgs {
   int threads = 1;
   int jobs = 0;
   bool dry_run = false, quiet = false, allow_unstable = false;
+  // A suite (experiments/suite.json) only:
+  std::string tier, only;
+  bool out_given = false, no_report = false;
 };
 struct ValidateArgs {
   std::string spec, backend;
   std::vector<std::string> sets;
 };
 struct BenchArgs {
-  std::string spec, backend = "native";
+  std::string spec, backend;  ///< backend empty: each point's own (the spec's)
   std::vector<std::string> sets;
-  int cycles = 2, repeat = 3, threads = 1;
-  bool json = false, allow_unstable = false;
+  std::vector<std::string> variants;  ///< each "a=1,b=2": one configuration per variant
+  std::vector<int> threads = {1}, cpus;
+  std::vector<std::string> compare;   ///< other shaker binaries, timed in the same rounds
+  int cycles = 2, repeat = 3, rounds = 0;  ///< rounds 0: not given
+  bool repeat_given = false;
+  std::string out, work_precision;
+  bool json = false, allow_unstable = false, force = false, quiet = false;
 };
 
 struct ReportArgs {
@@ -31,7 +39,9 @@ struct ReportArgs {
   std::string out;
 };
 
+/// A scene, a sweep, or a suite of experiments (run/suite.h).
 int command_run(const RunArgs&);
+int command_run_suite(const RunArgs&);
 int command_report(const ReportArgs&);
 int command_validate(const ValidateArgs&);
 int command_bench(const BenchArgs&);

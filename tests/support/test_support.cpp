@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 
 #include "app/stability_spec.h"
+#include "run/suite.h"
 #include "run/sweep.h"
 #include "scene/scene_json.h"
 
@@ -50,6 +51,7 @@ std::filesystem::path source_dir() { return SHAKER_SOURCE_DIR; }
 std::vector<std::pair<std::string, nlohmann::json>> experiment_scene_specs(const std::filesystem::path& file) {
   nlohmann::json j = load_json_file(file.string());
   std::vector<std::pair<std::string, nlohmann::json>> out;
+  if (is_suite(j)) return out;  // a list of experiments, each a spec file of its own
   if (j.contains("base") && j.contains("cases")) {
     for (const auto& c : parse_stability_spec(j).cases) out.emplace_back(c.name, c.spec);
   } else {

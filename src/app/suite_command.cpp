@@ -1,0 +1,51 @@
+// `shaker run SUITE`: the experiments of a suite (run/suite.h), each through command_run, then the
+// report through command_report.
+
+#include <iostream>
+
+#include "app/cli.h"
+#include "app/commands.h"
+#include "run/suite.h"
+#include "scene/scene_json.h"
+#include "util/spec_error.h"
+
+namespace shaker {
+
+int command_run_suite(const RunArgs& a) {
+  if (!a.shard.empty()) throw SpecError("--shard", "not with a suite (shard an experiment's own spec)");
+  if (a.seed) throw SpecError("--seed", "not with a suite (each experiment's spec names its seeds)");
+  const Suite suite = parse_suite(load_json_file(a.spec), a.spec);
+  SuiteRunOptions o;
+  o.out = a.out_given ? std::filesystem::path(a.out) : std::filesystem::path();
+  o.tier = a.tier.empty() ? "full" : a.tier;
+  o.only = a.only;
+  o.backend = a.backend;
+  o.sets = a.sets;
+  o.report = !a.no_report;
+  o.quiet = a.quiet;
+  o.dry_run = a.dry_run;
+  SuiteHooks hooks;
+  if (!a.quiet) hooks.log = [](const std::string& line) { std::cerr << line << "\n"; };
+  hooks.run = [&](const ExperimentRun& r) {
+    RunArgs run;
+    run.spec = r.spec.string();
+    run.backend = r.backend;
+    run.out = r.out.string();
+    run.sets = r.sets;
+    run.threads = a.threads;
+    run.jobs = a.jobs;
+    run.dry_run = a.dry_run;
+    run.quiet = r.quiet;
+    run.allow_unstable = r.allow_unstable || a.allow_unstable;
+    return command_run(run);
+  };
+  hooks.report = [](const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out) {
+    ReportArgs report;
+    for (const auto& p : inputs) report.dirs.push_back(p.string());
+    report.out = out.string();
+    command_report(report);
+  };
+  return run_suite(suite, o, hooks);
+}
+
+}  // namespace shaker
