@@ -36,12 +36,13 @@ else()
 endif()
 
 # The quick tier of every experiment (2 measured cycles per point) and its report: the whole chain
-# from specs to report, without verdicts (label slow: not run under the sanitizers).
+# from the suite (experiments/suite.json) to the report, without verdicts (label slow: not run under
+# the sanitizers).
 add_test(NAME QuickTier.EveryExperimentRunsAndReports
-         COMMAND bash -c "rm -rf ${CMAKE_BINARY_DIR}/quick-tier && bash '${CMAKE_SOURCE_DIR}/scripts/experiments.sh' --tier quick --out ${CMAKE_BINARY_DIR}/quick-tier \
+         COMMAND bash -c "rm -rf ${CMAKE_BINARY_DIR}/quick-tier && '$<TARGET_FILE:shaker>' run '${CMAKE_SOURCE_DIR}/experiments/suite.json' --tier quick --out ${CMAKE_BINARY_DIR}/quick-tier \
+                          && test -s quick-tier/timings.tsv \
                           && test -s quick-tier/report/report.html \
                           && ! grep -E '[*][*](reproduced|not reproduced)[*][*]' quick-tier/report/report.md"
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(QuickTier.EveryExperimentRunsAndReports PROPERTIES
-                     LABELS slow TIMEOUT 1200 ENVIRONMENT "SHAKER=$<TARGET_FILE:shaker>"
-                     REQUIRED_FILES $<TARGET_FILE:shaker>)
+                     LABELS slow TIMEOUT 1200 REQUIRED_FILES $<TARGET_FILE:shaker>)

@@ -41,7 +41,7 @@ json scene_of(const RunRecord& r) {
 
 bool seed_less(const std::string& a, const std::string& b) { return std::make_pair(a.size(), a) < std::make_pair(b.size(), b); }
 
-/// Reads bench_times.json (scripts/work_precision_times.sh) once per directory.
+/// Reads bench_times.json (`shaker bench --work-precision`) once per directory.
 class BenchTimes {
  public:
   explicit BenchTimes(std::vector<std::string>& notes) : notes_(notes) {}

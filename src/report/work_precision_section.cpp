@@ -98,7 +98,7 @@ WorkPrecisionSection work_precision_section(const ResultSet& rs, const Gnuplot& 
   if (rs.work_precision.empty()) {
     files.push_back({kCsv, csv.str()});
     fig.empty_reason = "No work-precision runs (finished runs under a directory named `work_precision`; "
-                       "`bash scripts/experiments.sh --only work_precision`, docs/work_precision.md).";
+                       "`shaker run experiments/suite.json --only work_precision`, docs/work_precision.md).";
     return sec;
   }
   const WpSet set = work_precision_runs(rs);
