@@ -72,9 +72,8 @@ SuiteExperiment parse_experiment(const json& j, const std::string& path, const f
                     "unknown experiment \"" + e.name + "\": no spec file " + e.spec.string());
   e.allow_unstable = o.boolean("allow_unstable", false);
   (void)o.string("note", {});
-  if (auto tiers = o.object("tiers")) {
+  if (o.object("tiers")) {  // checks it is an object
     const json& tj = j["tiers"];
-    if (!tj.is_object()) throw SpecError(o.path_of("tiers"), "expected an object of tier -> options");
     for (auto it = tj.begin(); it != tj.end(); ++it) {
       const std::string tp = o.path_of("tiers") + "/" + it.key();
       if (std::find(tier_names.begin(), tier_names.end(), it.key()) == tier_names.end()) {
@@ -87,7 +86,6 @@ SuiteExperiment parse_experiment(const json& j, const std::string& path, const f
       if (auto b = to.string("backend", {})) e.tier_backend[it.key()] = *b;
       to.finish();
     }
-    (void)tiers;
   }
   o.finish();
   return e;
