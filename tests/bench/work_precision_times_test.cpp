@@ -6,6 +6,9 @@
 
 #include "app/backend_table.h"
 #include "bench/work_precision_times.h"
+#include "report/fake_runs.h"
+#include "report/result_set.h"
+#include "report/work_precision_runs.h"
 #include "support/small_scenes.h"
 #include "support/test_support.h"
 
@@ -62,6 +65,46 @@ TEST(WorkPrecisionTimes, WritesTheSchemaTheReportReadsAndResumes) {
 
   o.force = true;
   EXPECT_EQ(write_work_precision_times(dir, backend_table(), o).benched, 1);
+}
+
+TEST(WorkPrecisionTimes, TheReportTakesTheWrittenTimesAsBenchTimes) {
+  test::TempDir tmp;
+  const fs::path dir = tmp / "work_precision";
+  test::report_fixture::FakeWpRun benched, unfinished;
+  unfinished.fraction = 0.05;
+  benched.write(dir / "a");
+  unfinished.write(dir / "b");
+  // Point a's scene made tiny so that benching it is quick; b did not finish and is not benched.
+  json a = test::read_json(dir / "a" / "result.json");
+  a["spec"]["source"]["particles"]["count"] = 50;
+  a["spec"]["source"]["container"]["width_over_d"] = 8;
+  a["spec"]["source"]["run"]["settle"] = {{"min_time", 0.02}, {"max_time", 0.05}};
+  test::write_json(dir / "a" / "result.json", a);
+  json b = test::read_json(dir / "b" / "result.json");
+  b["status"] = "unstable";
+  test::write_json(dir / "b" / "result.json", b);
+  WorkPrecisionTimesOptions o;
+  o.cycles = 1;
+  o.repeats = 1;
+  ASSERT_EQ(write_work_precision_times(dir, backend_table(), o).benched, 1);
+  // The record's steps per cycle are the bench's (the report uses an entry only when they agree).
+  const json entry = test::read_json(dir / "bench_times.json")["points"]["a"];
+  a["steps_per_cycle"] = entry["steps_per_cycle"];
+  test::write_json(dir / "a" / "result.json", a);
+  b["status"] = "ok";
+  test::write_json(dir / "b" / "result.json", b);
+
+  const report::ResultSet rs = report::load_result_set({tmp.path()}, tmp / "report");
+  const report::WpSet set = report::work_precision_runs(rs);
+  ASSERT_EQ(set.runs.size(), 2u);
+  for (const auto& w : set.runs) {
+    if (w.rec->dir().filename() == "a") {
+      EXPECT_DOUBLE_EQ(w.s_per_cycle, entry["s_per_simulated_cycle"].get<double>());
+      EXPECT_EQ(w.time_source.rfind("bench (load ", 0), 0u) << w.time_source;
+    } else {
+      EXPECT_EQ(w.time_source, "run wall time (loaded machine)");
+    }
+  }
 }
 
 TEST(WorkPrecisionTimes, MissingDirectoryNamesTheFlag) {
