@@ -11,6 +11,7 @@
 #include "app/cli.h"
 #include "app/run_summary.h"
 #include "run/run.h"
+#include "run/suite.h"
 #include "run/sweep.h"
 #include "scene/scene_json.h"
 #include "util/run_jobs.h"
@@ -53,6 +54,10 @@ bool finished(const std::filesystem::path& dir, const nlohmann::json& spec) {
 }  // namespace
 
 int command_run(const RunArgs& a) {
+  if (is_suite(load_json_file(a.spec))) return command_run_suite(a);
+  if (!a.tier.empty() || !a.only.empty() || a.no_report)
+    throw SpecError(!a.tier.empty() ? "--tier" : !a.only.empty() ? "--only" : "--no-report",
+                    "only for a suite of experiments (a file with an \"experiments\" list), not for " + a.spec);
   nlohmann::json spec = load_spec(a.spec, a.sets);
   if (a.seed) {
     spec.erase("seeds");
