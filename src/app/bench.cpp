@@ -14,6 +14,7 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "bench/bed_bench.h"
+#include "bench/bench_configurations.h"
 #include "bench/bench_rounds.h"
 #include "bench/cpu_pin.h"
 #include "bench/work_precision_times.h"
@@ -26,71 +27,7 @@ namespace shaker {
 
 namespace {
 
-/// "a=1,b=[2,3]" -> {"a=1", "b=[2,3]"}: commas inside brackets or braces belong to a value.
-std::vector<std::string> split_variant(const std::string& v) {
-  std::vector<std::string> parts(1);
-  int depth = 0;
-  for (char c : v) {
-    depth += (c == '[' || c == '{') - (c == ']' || c == '}');
-    if (c == ',' && depth == 0)
-      parts.emplace_back();
-    else
-      parts.back() += c;
-  }
-  for (const auto& p : parts)
-    if (p.find('=') == std::string::npos)
-      throw SpecError("--variant", "expected json.path=value[,json.path=value...], got \"" + v + "\"");
-  return parts;
-}
-
 bool progress_shown(const BenchArgs& a) { return !a.quiet && isatty(STDERR_FILENO); }
-
-std::vector<BenchConfiguration> configurations_of(const BenchArgs& a, const std::string& file) {
-  nlohmann::json base = load_json_file(file);
-  for (const auto& s : a.sets) apply_override(base, s);
-  const bool sweep = is_sweep(base);
-  std::vector<SweepPoint> points = expand_sweep(base, a.backend);
-  if (points.empty()) throw SpecError("--backend", "no point of the sweep uses backend \"" + a.backend + "\"");
-  std::vector<std::string> variants = a.variants.empty() ? std::vector<std::string>{""} : a.variants;
-  std::vector<int> cpus = a.cpus.empty() ? std::vector<int>{-1} : a.cpus;
-  std::vector<std::string> binaries = {""};
-  binaries.insert(binaries.end(), a.compare.begin(), a.compare.end());
-  std::vector<BenchConfiguration> list;
-  for (const auto& p : points)
-    for (const auto& v : variants)
-      for (int t : a.threads)
-        for (int cpu : cpus)
-          for (const auto& bin : binaries) {
-            BenchConfiguration c;
-            c.spec = p.spec;
-            std::vector<std::string> sets = v.empty() ? std::vector<std::string>{} : split_variant(v);
-            for (const auto& s : sets) apply_override(c.spec, s);
-            c.spec_file = file;
-            c.scene = parse_scene(c.spec);
-            c.scene.allow_unstable = a.allow_unstable;  // creating the backend runs its time-step check
-            c.backend = &find_backend(c.scene.backend, a.backend.empty() ? "/backend" : "--backend");
-            c.threads = t;
-            c.cpu = cpu;
-            c.other_binary = bin;
-            std::vector<std::string> label;
-            if (sweep) {
-              label.push_back(p.id);
-              c.identity["point"] = p.id;
-              c.identity["values"] = p.values;
-            }
-            if (!v.empty()) label.push_back(v);
-            c.identity["sets"] = sets;
-            if (a.threads.size() > 1) label.push_back("threads=" + std::to_string(t));
-            if (cpu >= 0) label.push_back("cpu=" + std::to_string(cpu));
-            c.identity["cpu"] = cpu >= 0 ? nlohmann::json(cpu) : nlohmann::json();
-            if (!a.compare.empty()) label.push_back(bin.empty() ? "this binary" : bin);
-            c.identity["binary"] = bin;
-            for (const auto& part : label) c.label += (c.label.empty() ? "" : " ") + part;
-            if (c.label.empty()) c.label = file;
-            list.push_back(std::move(c));
-          }
-  return list;
-}
 
 void emit(const BenchArgs& a, const nlohmann::json& out, const std::string& text) {
   if (!a.out.empty()) write_file_atomic(a.out, out.dump(2) + "\n");
@@ -110,32 +47,7 @@ int bench_one(const BenchArgs& a, const BenchConfiguration& c) {
     obs.push_back(bed.time_cycles(a.cycles, true));
   }
   const nlohmann::json out = bench_figures(bed, bare, obs, a.cycles, c.spec_file);
-  const int n = bed.particles();
-  const long spc = bed.steps_per_cycle();
-  const double bmin = out["ns_per_particle_step"]["min"], bmed = out["ns_per_particle_step"]["median"];
-  const double omin = out["ns_per_particle_step_with_observers"]["min"];
-  const double omed = out["ns_per_particle_step_with_observers"]["median"];
-  std::string text;
-  char line[512];
-  std::snprintf(line, sizeof line, "shaker bench: %s backend, %d particles, %ld steps/cycle, %d cycles x %d repeats, %d thread(s)\n",
-                bed.backend_name().c_str(), n, spc, a.cycles, a.repeat, c.threads);
-  text += line;
-  std::snprintf(line, sizeof line, "  ns per particle-step      min %.2f  median %.2f   (%.1f us/step, %.3f s per simulated cycle)\n",
-                bmin, bmed, bmin * n / 1000, bmin * n * spc * 1e-9);
-  text += line;
-  std::snprintf(line, sizeof line, "  with the spec's observers min %.2f  median %.2f   (overhead %+.1f %%)\n", omin, omed,
-                100 * (omin / bmin - 1));
-  text += line;
-  std::snprintf(line, sizeof line, "  contacts per particle-step %.4f, neighbour rebuilds per repeat %.1f (means over the repeats)\n",
-                out["contacts_per_particle_step"].get<double>(), out["neighbour_rebuilds_per_repeat"].get<double>());
-  text += line;
-  if (out["memory_bytes_per_particle"].get<double>() > 0) {
-    std::snprintf(line, sizeof line, "  memory %.0f bytes per particle\n", out["memory_bytes_per_particle"].get<double>());
-    text += line;
-  }
-  std::snprintf(line, sizeof line, "  load average %s, build: %s\n",
-                out["host"].value("load_average", nlohmann::json::array()).dump().c_str(), SHAKER_BUILD_FLAGS);
-  text += line;
+  const std::string text = format_bench_figures(out, bed.backend_name(), bed.particles(), bed.steps_per_cycle(), a.cycles, a.repeat, c.threads);
   emit(a, out, text);
   return kExitOk;
 }
@@ -162,7 +74,11 @@ int command_bench(const BenchArgs& a) {
   }
   if (a.force) throw SpecError("--force", "only with --work-precision");
   const std::string file = a.spec.empty() ? "experiments/baseline.json" : a.spec;
-  std::vector<BenchConfiguration> configurations = configurations_of(a, file);
+  BenchSelection sel;
+  sel.sets = a.sets, sel.backend = a.backend, sel.variants = a.variants, sel.threads = a.threads, sel.cpus = a.cpus;
+  sel.compare = a.compare;
+  sel.allow_unstable = a.allow_unstable;
+  std::vector<BenchConfiguration> configurations = bench_configurations(file, sel, find_backend);
   if (configurations.size() == 1 && a.rounds == 0) return bench_one(a, configurations.front());
 
   BenchRoundsOptions o;

@@ -30,62 +30,6 @@ namespace {
 
 using nlohmann::json;
 
-/// "measured (error)" for a Markdown cell; "" when the row has no such quantity.
-std::string cell(const PrecisionRow& r, const char* name, const char* fmt = "%.5g") {
-  const PrecisionQuantity* q = r.find(name);
-  if (!q) return "";
-  return precision_number(q->measured, fmt) + " (" + precision_number(q->rel_error, "%+.1e") + ")";
-}
-
-void print_markdown(const std::vector<PrecisionRow>& rows, const std::vector<TimeToError>& tte,
-                    const json& closed, const json& settings, const std::filesystem::path& csv, int repeat,
-                    int phases) {
-  const json& p = closed["pair"];
-  const json& w = closed["wall"];
-  const json& o = closed["oblique_sliding"];
-  std::printf("## Contact-level work-precision\n\n");
-  std::printf("Closed forms (linear spring-dashpot, unclamped, v = %.4g m/s): pair e = %.6f, t_c = %.6g s; "
-              "wall e = %.6f, t_c = %.6g s, e_c = %.6f.\n",
-              closed["impact_speed_m_s"].get<double>(), p["e"].get<double>(), p["t_c_s"].get<double>(),
-              w["e"].get<double>(), w["t_c_s"].get<double>(), w["e_compressive"].get<double>());
-  std::printf("oblique_sliding: 45 deg, mu_pw = %.3g (sliding check 3.5 mu (1+e*) v_n / u_t0 = %.3f native, "
-              "%.3f Box2D, < 1: slides throughout).\n",
-              o["mu_pw"].get<double>(), o["sliding_ratio_native"].get<double>(),
-              o["sliding_ratio_box2d"].get<double>());
-  std::printf("Cells: measured mean over %d contact-onset phases (signed relative error vs the closed form). "
-              "Each impact is simulated over %.4g s (3 t_c: approach, contact, free flight). Wall time: min of %d "
-              "run(s) of the case, step() only, all phases summed.\n\n",
-              phases, closed["impact_window_s"].get<double>(), repeat);
-  std::printf("| backend | case | setting | dt (s) | e | t_c (s) | contact steps x dt (s) | dv_t (m/s) | omega' (rad/s) "
-              "| beta | steps | wall time (s) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-  for (const auto& r : rows)
-    std::printf("| %s | %s | %s | %.4g | %s | %s | %s | %s | %s | %s | %ld | %.3g |\n", r.backend.c_str(),
-                r.case_name.c_str(), r.setting.c_str(), r.dt_s, cell(r, "e", "%.5f").c_str(), cell(r, "t_c").c_str(),
-                cell(r, "t_c_steps").c_str(), cell(r, "dvt").c_str(), cell(r, "omega").c_str(),
-                cell(r, "beta", "%.4f").c_str(), r.steps, r.wall_time_s);
-  std::printf("\nTime to reach |e error| < eps (%s, cheapest setting):\n\n", kTimeToErrorCase);
-  std::printf("| backend | eps | setting | rel. error | wall time (s) |\n|---|---|---|---|---|\n");
-  for (const auto& t : tte) {
-    if (t.row)
-      std::printf("| %s | %s | %s | %+.2e | %.3g |\n", t.backend.c_str(), eps_label(t.eps).c_str(),
-                  t.row->setting.c_str(), t.row->find("e")->rel_error, t.row->wall_time_s);
-    else
-      std::printf("| %s | %s | not reached | | not reached |\n", t.backend.c_str(), eps_label(t.eps).c_str());
-  }
-  for (const BackendEntry& entry : backend_table()) {
-    if (!entry.rigid || !settings.contains(entry.name)) continue;
-    const json& b = settings[entry.name];
-    std::printf("\n%s: e_pp = %s, e_pw = %s (%s). Restitution threshold %s m/s, not set explicitly (%s); "
-                "the slowest normal impact here is 0.0889 m/s. t_c is not defined for rigid impulse contacts: "
-                "contact steps x dt is reported, its error is n/a.\n",
-                entry.display_name.c_str(), b["restitution_pp"].dump().c_str(), b["restitution_pw"].dump().c_str(),
-                b["restitution_source"].get<std::string>().c_str(), b["restitution_threshold_m_s"].dump().c_str(),
-                b["restitution_threshold_source"].get<std::string>().c_str());
-  }
-  std::printf("\nCSV: %s\n", csv.string().c_str());
-}
-
 }  // namespace
 
 int command_precision(const PrecisionArgs& a) {
@@ -131,7 +75,7 @@ int command_precision(const PrecisionArgs& a) {
     std::cout << out.dump(2) << "\n";
     return kExitOk;
   }
-  print_markdown(rows, tte, closed, settings, csv, a.repeat, opt.phases);
+  std::cout << precision_markdown(rows, tte, closed, settings, csv, a.repeat, opt.phases);
   json host = host_info();
   std::printf("Load average %s (timings under load), build: %s\n",
               host.value("load_average", json::array()).dump().c_str(), SHAKER_BUILD_FLAGS);

@@ -114,4 +114,33 @@ nlohmann::json bench_figures(const BedBench& bed, const std::vector<CycleTiming>
           {"version", git_describe()}};
 }
 
+std::string format_bench_figures(const nlohmann::json& out, const std::string& backend, int n, long spc, int cycles,
+                                 int repeats, int threads) {
+  const double bmin = out["ns_per_particle_step"]["min"], bmed = out["ns_per_particle_step"]["median"];
+  const double omin = out["ns_per_particle_step_with_observers"]["min"];
+  const double omed = out["ns_per_particle_step_with_observers"]["median"];
+  std::string text;
+  char line[512];
+  std::snprintf(line, sizeof line, "shaker bench: %s backend, %d particles, %ld steps/cycle, %d cycles x %d repeats, %d thread(s)\n",
+                backend.c_str(), n, spc, cycles, repeats, threads);
+  text += line;
+  std::snprintf(line, sizeof line, "  ns per particle-step      min %.2f  median %.2f   (%.1f us/step, %.3f s per simulated cycle)\n",
+                bmin, bmed, bmin * n / 1000, bmin * n * spc * 1e-9);
+  text += line;
+  std::snprintf(line, sizeof line, "  with the spec's observers min %.2f  median %.2f   (overhead %+.1f %%)\n", omin, omed,
+                100 * (omin / bmin - 1));
+  text += line;
+  std::snprintf(line, sizeof line, "  contacts per particle-step %.4f, neighbour rebuilds per repeat %.1f (means over the repeats)\n",
+                out["contacts_per_particle_step"].get<double>(), out["neighbour_rebuilds_per_repeat"].get<double>());
+  text += line;
+  if (out["memory_bytes_per_particle"].get<double>() > 0) {
+    std::snprintf(line, sizeof line, "  memory %.0f bytes per particle\n", out["memory_bytes_per_particle"].get<double>());
+    text += line;
+  }
+  std::snprintf(line, sizeof line, "  load average %s, build: %s\n",
+                out["host"].value("load_average", nlohmann::json::array()).dump().c_str(), SHAKER_BUILD_FLAGS);
+  text += line;
+  return text;
+}
+
 }  // namespace shaker

@@ -53,4 +53,9 @@ class BedBench {
 nlohmann::json bench_figures(const BedBench& bed, const std::vector<CycleTiming>& bare,
                              const std::vector<CycleTiming>& observed, int cycles, const std::string& spec_file);
 
+/// The single-configuration text: ns per particle-step (min, median), with observers, contacts,
+/// rebuilds, memory and the load average (other tools parse its "ns per particle-step" line).
+std::string format_bench_figures(const nlohmann::json& figures, const std::string& backend, int particles,
+                                 long steps_per_cycle, int cycles, int repeats, int threads);
+
 }  // namespace shaker

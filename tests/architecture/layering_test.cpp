@@ -34,7 +34,7 @@ const std::map<std::string, std::set<std::string>>& allowed_includes() {
       {"native_backend", {"util", "scene", "contact", "backend"}},
       {"box2d_backend", {"util", "scene", "contact", "backend"}},
       {"backends", {"util", "scene", "contact", "backend", "native_backend", "box2d_backend"}},
-      {"bench", {"util", "scene", "contact", "backend", "observe", "run", "results", "backends"}},
+      {"bench", {"util", "scene", "contact", "backend", "observe", "run", "results"}},
       {"study", {"util", "scene", "contact", "backend", "observe", "run", "results", "backends"}},
       {"report", {"util", "scene", "contact", "backend", "observe", "run", "results", "study"}},
       {"app", {"util", "scene", "contact", "backend", "observe", "run", "results", "native_backend", "box2d_backend",

@@ -1,7 +1,9 @@
 #include "study/precision/precision_outputs.h"
 
 #include <cmath>
+#include <cstdio>
 
+#include "backends/backend_table.h"
 #include "util/number_format.h"
 
 namespace shaker {
@@ -12,6 +14,15 @@ namespace {
 
 std::string num(double x, const char* format = "%.10g") { return format_finite(x, format); }
 
+/// printf into a string (the Markdown lines).
+template <typename... Args>
+std::string text(const char* format, Args... args) {
+  const int n = std::snprintf(nullptr, 0, format, args...);
+  std::string s(static_cast<std::size_t>(n > 0 ? n : 0), '\0');
+  std::snprintf(s.data(), s.size() + 1, format, args...);
+  return s;
+}
+
 std::string csv_field(const std::string& s) {
   if (s.find_first_of(",\"\n") == std::string::npos) return s;
   std::string q = "\"";
@@ -20,6 +31,13 @@ std::string csv_field(const std::string& s) {
 }
 
 json num_json(double x) { return std::isfinite(x) ? json(x) : json("n/a"); }
+
+/// "measured (error)" for a Markdown cell; "" when the row has no such quantity.
+std::string cell(const PrecisionRow& r, const char* name, const char* fmt = "%.5g") {
+  const PrecisionQuantity* q = r.find(name);
+  if (!q) return "";
+  return num(q->measured, fmt) + " (" + num(q->rel_error, "%+.1e") + ")";
+}
 
 }  // namespace
 
@@ -100,6 +118,57 @@ json time_to_error_json(const std::vector<TimeToError>& tte) {
     }
     out.push_back(j);
   }
+  return out;
+}
+
+std::string precision_markdown(const std::vector<PrecisionRow>& rows, const std::vector<TimeToError>& tte,
+                    const json& closed, const json& settings, const std::filesystem::path& csv, int repeat,
+                    int phases) {
+  std::string out;
+  const json& p = closed["pair"];
+  const json& w = closed["wall"];
+  const json& o = closed["oblique_sliding"];
+  out += text("## Contact-level work-precision\n\n");
+  out += text("Closed forms (linear spring-dashpot, unclamped, v = %.4g m/s): pair e = %.6f, t_c = %.6g s; "
+              "wall e = %.6f, t_c = %.6g s, e_c = %.6f.\n",
+              closed["impact_speed_m_s"].get<double>(), p["e"].get<double>(), p["t_c_s"].get<double>(),
+              w["e"].get<double>(), w["t_c_s"].get<double>(), w["e_compressive"].get<double>());
+  out += text("oblique_sliding: 45 deg, mu_pw = %.3g (sliding check 3.5 mu (1+e*) v_n / u_t0 = %.3f native, "
+              "%.3f Box2D, < 1: slides throughout).\n",
+              o["mu_pw"].get<double>(), o["sliding_ratio_native"].get<double>(),
+              o["sliding_ratio_box2d"].get<double>());
+  out += text("Cells: measured mean over %d contact-onset phases (signed relative error vs the closed form). "
+              "Each impact is simulated over %.4g s (3 t_c: approach, contact, free flight). Wall time: min of %d "
+              "run(s) of the case, step() only, all phases summed.\n\n",
+              phases, closed["impact_window_s"].get<double>(), repeat);
+  out += text("| backend | case | setting | dt (s) | e | t_c (s) | contact steps x dt (s) | dv_t (m/s) | omega' (rad/s) "
+              "| beta | steps | wall time (s) |\n");
+  out += text("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const auto& r : rows)
+    out += text("| %s | %s | %s | %.4g | %s | %s | %s | %s | %s | %s | %ld | %.3g |\n", r.backend.c_str(),
+                r.case_name.c_str(), r.setting.c_str(), r.dt_s, cell(r, "e", "%.5f").c_str(), cell(r, "t_c").c_str(),
+                cell(r, "t_c_steps").c_str(), cell(r, "dvt").c_str(), cell(r, "omega").c_str(),
+                cell(r, "beta", "%.4f").c_str(), r.steps, r.wall_time_s);
+  out += text("\nTime to reach |e error| < eps (%s, cheapest setting):\n\n", kTimeToErrorCase);
+  out += text("| backend | eps | setting | rel. error | wall time (s) |\n|---|---|---|---|---|\n");
+  for (const auto& t : tte) {
+    if (t.row)
+      out += text("| %s | %s | %s | %+.2e | %.3g |\n", t.backend.c_str(), eps_label(t.eps).c_str(),
+                  t.row->setting.c_str(), t.row->find("e")->rel_error, t.row->wall_time_s);
+    else
+      out += text("| %s | %s | not reached | | not reached |\n", t.backend.c_str(), eps_label(t.eps).c_str());
+  }
+  for (const BackendEntry& entry : backend_table()) {
+    if (!entry.rigid || !settings.contains(entry.name)) continue;
+    const json& b = settings[entry.name];
+    out += text("\n%s: e_pp = %s, e_pw = %s (%s). Restitution threshold %s m/s, not set explicitly (%s); "
+                "the slowest normal impact here is 0.0889 m/s. t_c is not defined for rigid impulse contacts: "
+                "contact steps x dt is reported, its error is n/a.\n",
+                entry.display_name.c_str(), b["restitution_pp"].dump().c_str(), b["restitution_pw"].dump().c_str(),
+                b["restitution_source"].get<std::string>().c_str(), b["restitution_threshold_m_s"].dump().c_str(),
+                b["restitution_threshold_source"].get<std::string>().c_str());
+  }
+  out += text("\nCSV: %s\n", csv.string().c_str());
   return out;
 }
 

@@ -2,6 +2,7 @@
 // What the contact-level precision study writes: contact_precision.csv, its JSON rows, and the
 // "time to reach |e error| < eps" table (the cheapest setting of a backend that gets there).
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -30,5 +31,10 @@ std::string precision_number(double x, const char* format = "%.10g");
 std::string precision_csv(const std::vector<PrecisionRow>& rows, const std::vector<TimeToError>& tte);
 nlohmann::json precision_rows_json(const std::vector<PrecisionRow>& rows);
 nlohmann::json time_to_error_json(const std::vector<TimeToError>& tte);
+/// What `shaker precision` prints: the case table, the time-to-error table and each rigid backend's
+/// restitution settings, in Markdown.
+std::string precision_markdown(const std::vector<PrecisionRow>& rows, const std::vector<TimeToError>& tte,
+                               const nlohmann::json& closed, const nlohmann::json& settings,
+                               const std::filesystem::path& csv, int repeat, int phases);
 
 }  // namespace shaker

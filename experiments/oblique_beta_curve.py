@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Tangential restitution beta = -u_t'/u_t0 of a solid sphere hitting the floor, against u_t0/v_n,
 for k_t = k_n (the paper's choice) and k_t = 2/7 k_n, native backend at dt = t_c/200, mu = 1.
-Prints a Markdown table (used in docs/native.md). Usage: scripts/oblique_beta_curve.py [./build/shaker]"""
+Prints a Markdown table (used in docs/native.md). Usage: experiments/oblique_beta_curve.py [./build/shaker]"""
 import json, os, subprocess, sys, tempfile
 
 exe = sys.argv[1] if len(sys.argv) > 1 else "./build/shaker"
