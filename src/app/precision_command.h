@@ -1,5 +1,5 @@
 #pragma once
-// `shaker precision`: contact-level work-precision study (issue 8, item 1). Runs the closed-form
+// `shaker precision`: contact-level work-precision study. Runs the closed-form
 // contact cases of contact_precision.h on a ladder of time steps for each backend, writes
 // DIR/contact_precision.csv and prints a Markdown table (or JSON).
 

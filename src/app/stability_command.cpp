@@ -11,15 +11,13 @@
 #include <sstream>
 #include <thread>  // hardware_concurrency
 
-#include "backends/backend_table.h"
 #include "app/cli.h"
 #include "report/markdown_tables.h"
 #include "report/stability_map.h"
+#include "scene/scene_json.h"
 #include "study/stability/case_runner.h"
 #include "study/stability/stability_spec.h"
 #include "util/atomic_write.h"
-#include "run/run.h"
-#include "scene/scene_json.h"
 #include "util/build_info.h"
 #include "util/host_info.h"
 #include "util/run_jobs.h"

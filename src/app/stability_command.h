@@ -1,5 +1,5 @@
 #pragma once
-// `shaker stability SPEC --out DIR`: the stability map (issue 8, item 2). Runs every case of the
+// `shaker stability SPEC --out DIR`: the stability map. Runs every case of the
 // stability spec (and its half-step rerun), classifies it with stability_verdict.h, and writes
 // DIR/<case>/{run,half_step}/result.json, DIR/<case>/verdict.json, and DIR/stability.{json,csv,md}
 // plus DIR/stability_map.svg. A case with a verdict.json for the same definition is not rerun.

@@ -34,7 +34,7 @@ ClaimsFile read_claims(const std::filesystem::path& file);
 /// executable. Empty when none is found.
 std::filesystem::path locate_claims(const std::vector<std::filesystem::path>& inputs);
 
-/// Measured cycles per seed below which no claim gets a verdict (issue 7: none uses fewer than 200).
+/// Measured cycles per seed below which no claim gets a verdict (docs/claims.md: none uses fewer than 200).
 inline constexpr int kMinVerdictCycles = 200;
 
 enum class Verdict { Reproduced, NotReproduced, Inconclusive, NoData, NoEvaluator };
