@@ -5,9 +5,9 @@
 // one thread would: first the pairs of earlier blocks' rows that reach into its block (computed
 // again, see earlier_rows_forces), then its own rows. So the forces, and everything after them,
 // have the same bits for any thread count and any split of the rows: no atomics, no per-thread
-// force buffers, nothing summed across threads. Instantiated once per (normal role, tangential
-// role, clamp, wall-load recording) combination; the choice is made once per step outside the
-// loops (see NativeBackend::pick_force_block).
+// force buffers, nothing summed across threads. Instantiated once per (normal, damping,
+// tangential sub-model, clamp, wall-load recording) combination; the choice is made once per step
+// outside the loops (with_kernels, src/contact/kernel_dispatch.h).
 
 #include <climits>
 #include <cstdint>
@@ -18,7 +18,8 @@
 #include <vector>
 
 #include "backend/wall_loads.h"
-#include "native_backend/contact/contact_kernels.h"
+#include "contact/normal_force.h"
+#include "contact/tangential_kernels.h"
 #include "native_backend/neighbour_list.h"
 #include "native_backend/particle_arrays.h"
 
@@ -81,9 +82,6 @@ struct PairTarget {
   std::int32_t xi_base;
   std::int32_t own_end;
 };
-
-template <TangentialRole T>
-constexpr bool kKeepsHistory = T == TangentialRole::SpringCoulomb || T == TangentialRole::Mindlin;
 
 /// Scratch of one thread's pair pass: the list entries of its rows that touch this step, and the
 /// force, torques and new spring elongation of each.
@@ -164,11 +162,11 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
 /// others: no store that a later pair reads, so the compiler vectorises it (gathers; sqrt and
 /// division are correctly rounded in a vector lane as in a scalar). xi[hit[h]] is a pair's spring
 /// before the step; its new elongation goes to tp.xi.
-template <NormalRole N, TangentialRole T, bool Clamp>
+template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp>
 inline void touching_pair_forces(const ParticleArrays& p, const PairLaw& pp, double dt, const double* __restrict xi,
                                  TouchingPairs& tp, std::size_t hits) {
-  constexpr bool kHistory = kKeepsHistory<T>;
-  constexpr bool kTorque = T != TangentialRole::None;
+  constexpr bool kHistory = kTangentialHistory<T>;
+  constexpr bool kTorque = kTangentialForce<T>;
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict vx = p.vx.data();
@@ -191,12 +189,12 @@ inline void touching_pair_forces(const ParticleArrays& p, const PairLaw& pp, dou
     const double nx = dx * inv, ny = dy * inv, delta = rs - dist;
     const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
     const double vn = dvx * nx + dvy * ny;
-    const double fn = normal_force<N, Clamp>(delta, vn, pp);
+    const double fn = normal_force<N, D, Clamp>(delta, -vn, pp);
     double ft = 0;
     if constexpr (kTorque) {
       const double ut = -dvx * ny + dvy * nx - (w[i] * r[i] + w[j] * r[j]);
       double spring = kHistory ? xi[k] : 0.0;
-      ft = tangential_force<T>(ut, fn, delta, dt, spring, pp);
+      ft = TangentialKernel<T>::force(ut, fn, delta, dt, spring, pp);
       if constexpr (kHistory) xin[h] = spring;
       ti[h] = r[i] * ft, tj[h] = r[j] * ft;
     }
@@ -250,11 +248,11 @@ inline void accumulate_pairs(const TouchingPairs& tp, std::size_t hits, std::int
 /// touching pair, independent of the others (vectorised). (3) The accumulation, in the order of a
 /// loop over rows: the same additions in the same order as one fused loop, so the split changes
 /// no bit.
-template <NormalRole N, TangentialRole T, bool Clamp, bool kBounded = false>
+template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool kBounded = false>
 long pair_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw& pp, double dt, std::size_t i0,
                  std::size_t i1, ForceBuffer out, TouchingPairs& touching_pairs, PairTarget target) {
-  constexpr bool kHistory = kKeepsHistory<T>;
-  constexpr bool kTorque = T != TangentialRole::None;
+  constexpr bool kHistory = kTangentialHistory<T>;
+  constexpr bool kTorque = kTangentialForce<T>;
   const std::int32_t k0 = nl.row_start()[i0], k1 = nl.row_start()[i1];
   double* __restrict xi = kHistory ? target.xi + (k0 - target.xi_base) : nullptr;  // entry k0 at xi[0]
   touching_pairs.reserve(static_cast<std::size_t>(k1 - k0) + 8);  // the row sentinel; 8 lanes of a vector store
@@ -263,7 +261,7 @@ long pair_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw
                                  nl.partner().data(), xi, k0, k1, touching_pairs.entry.data(), touching_pairs.i.data(),
                                  touching_pairs.j.data());
   touching_pairs.i[hits] = -1;  // no row: the last touching pair ends its row
-  touching_pair_forces<N, T, Clamp>(p, pp, dt, xi, touching_pairs, hits);
+  touching_pair_forces<N, D, T, Clamp>(p, pp, dt, xi, touching_pairs, hits);
   accumulate_pairs<kHistory, kTorque, kBounded>(touching_pairs, hits, target.own_end, xi, out.fx, out.fy, out.tq);
   return static_cast<long>(hits);
 }
@@ -273,11 +271,11 @@ long pair_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw
 /// bits), subtracted from the partners in row order. Run before the block's own rows, this gives
 /// each particle its contributions in the order one thread adds them. Reads only the rows with a
 /// partner in [r0, r1) and those partners, and writes no spring (the rows' own thread does).
-template <NormalRole N, TangentialRole T, bool Clamp>
+template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp>
 void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw& pp, double dt, std::size_t l0,
                          std::size_t r0, std::size_t r1, ForceBuffer out, TouchingPairs& tp) {
-  constexpr bool kHistory = kKeepsHistory<T>;
-  constexpr bool kTorque = T != TangentialRole::None;
+  constexpr bool kHistory = kTangentialHistory<T>;
+  constexpr bool kTorque = kTangentialForce<T>;
   const std::int32_t* start = nl.row_start().data();
   const std::int32_t* partner = nl.partner().data();
   const double* x = p.x.data();
@@ -301,7 +299,7 @@ void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const
   // The springs before the step, read from the list (absolute entries): their rows' thread writes
   // its new ones elsewhere until the force pass ends (see NativeBackend::force_block).
   const double* xi = kHistory ? nl.history().data() : nullptr;
-  touching_pair_forces<N, T, Clamp>(p, pp, dt, xi, tp, hits);
+  touching_pair_forces<N, D, T, Clamp>(p, pp, dt, xi, tp, hits);
   for (std::size_t h = 0; h < hits; ++h) {
     const auto j = static_cast<std::size_t>(tp.j[h]);
     out.fx[j] -= tp.fx[h], out.fy[j] -= tp.fy[h];
@@ -313,11 +311,11 @@ void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const
 /// arrays' forces. The wall's velocity enters the relative velocity (side-wall friction is what
 /// drives the convection). Returns the number of particle-wall contacts; `loads` (a WallLoadSum
 /// or WallLoadLog) gets each contact in candidate order when Record.
-template <NormalRole N, TangentialRole T, bool Clamp, bool Record, class Loads>
+template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool Record, class Loads>
 long wall_forces(ParticleArrays& p, const PairLaw& pw, const WallGeometry& g, WallContacts& wc, double dt,
                  const std::int32_t* idx, std::size_t c0, std::size_t c1, Loads& loads) {
-  constexpr bool kHistory = kKeepsHistory<T>;
-  constexpr bool kTorque = T != TangentialRole::None;
+  constexpr bool kHistory = kTangentialHistory<T>;
+  constexpr bool kTorque = kTangentialForce<T>;
   const double* __restrict x = p.x.data();
   const double* __restrict y = p.y.data();
   const double* __restrict vx = p.vx.data();
@@ -348,12 +346,12 @@ long wall_forces(ParticleArrays& p, const PairLaw& pw, const WallGeometry& g, Wa
         now |= static_cast<std::uint8_t>(1u << wall);
         const double dvx = vx[i], dvy = vy[i] - g.v_wall;
         const double vn = dvx * nx + dvy * ny;
-        const double fn = normal_force<N, Clamp>(delta, vn, pw);
+        const double fn = normal_force<N, D, Clamp>(delta, -vn, pw);
         double ft = 0;
         if constexpr (kTorque) {
           const double ut = -dvx * ny + dvy * nx - w[i] * r[i];
           double unused = 0;
-          ft = tangential_force<T>(ut, fn, delta, dt, kHistory ? wc.xi[wall][i] : unused, pw);
+          ft = TangentialKernel<T>::force(ut, fn, delta, dt, kHistory ? wc.xi[wall][i] : unused, pw);
         }
         const double cfx = fn * nx - ft * ny, cfy = fn * ny + ft * nx;
         p.fx[i] += cfx, p.fy[i] += cfy;

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "contact/contact_law.h"
+#include "contact/kernel_dispatch.h"
 #include "native_backend/force_pass.h"
 #include "native_backend/integrator.h"
 #include "native_backend/neighbour_list.h"
@@ -74,9 +75,7 @@ class NativeBackend final : public Backend {
   void end_step();
   void advance_threads(long steps, const std::function<void()>& after_step);  // see advance
   ForceBlock pick_force_block() const;
-  template <NormalRole N, TangentialRole T>
-  ForceBlock pick_clamp_record() const;
-  template <NormalRole N, TangentialRole T, bool Clamp, bool Record>
+  template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool Record>
   void force_block(int thread);
 
   Scene scene_;
@@ -90,7 +89,9 @@ class NativeBackend final : public Backend {
   WallGeometry g_;
   GuardLimits limits_;
   WallLoads loads_;
-  TangentialRole tangential_;   ///< effective role (None when no friction anywhere)
+  /// The sub-models the force pass runs: the law's, with the tangential one "none" when no pair
+  /// type has friction. Its tangential row decides the history kept.
+  ContactModel kernels_;
   bool rotation_ = true;        ///< false when nothing can apply a torque
   bool record_ = false;
   bool kick_pending_ = false;   ///< the last step's second half kick is still to be applied (see step)
@@ -151,10 +152,13 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
 #endif
   touching_.resize(static_cast<std::size_t>(threads_));
   // Leave out what the scene does not need: no history without friction, no rotation without torque.
-  tangential_ = law_.model.tangential;
-  if (law_.pp.mu == 0 && (law_.pw.mu == 0 || !s.container.present)) tangential_ = TangentialRole::None;
-  rotation_ = tangential_ != TangentialRole::None;
-  const bool history = tangential_ == TangentialRole::SpringCoulomb || tangential_ == TangentialRole::Mindlin;
+  kernels_ = law_.model;
+  if (law_.pp.mu == 0 && (law_.pw.mu == 0 || !s.container.present))
+    kernels_ = law_.model.with_tangential(TangentialModel::None);
+  rotation_ = kernels_.applies_torque();
+  const bool history = kernels_.keeps_history();
+  if (kernels_.history_size > 1)  // the list and the wall contacts keep one double per contact
+    throw std::logic_error("native backend: tangential history of more than one double is not stored");
   nl_ = NeighbourList(s.native.skin_over_d * s.particles.d_mean(), history);
 
   check_native_time_step(s, law_);  // the law resolved once (a Hertz calibration takes ~1 s)
@@ -206,7 +210,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   compute_forces();  // forces at t = 0 for the first half kick
 }
 
-template <NormalRole N, TangentialRole T, bool Clamp, bool Record>
+template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool Record>
 void NativeBackend::force_block(int t) {
   const std::size_t n = p_.size();
   const double dt = plan_.dt;  // the forces start at (0, -g m, 0): see kick_drift
@@ -215,9 +219,9 @@ void NativeBackend::force_block(int t) {
   double* tq = p_.tq.data();
   if (threads_ == 1) {
     WallLoadSum sum{loads_};
-    contacts_ = pair_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {fx, fy, tq}, touching_[0],
+    contacts_ = pair_forces<N, D, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {fx, fy, tq}, touching_[0],
                                          {nl_.history().data(), 0, INT32_MAX});
-    contacts_ += wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, wall_candidates_.index().data(), 0,
+    contacts_ += wall_forces<N, D, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, wall_candidates_.index().data(), 0,
                                                   wall_candidates_.index().size(), sum);
     return;
   }
@@ -232,16 +236,16 @@ void NativeBackend::force_block(int t) {
   const std::size_t r0 = row_split_[ut], r1 = row_split_[ut + 1], d = deferred_from_[ut];
   const ForceBuffer out{fx, fy, tq};
   if (earlier_from_[ut] < r0)
-    earlier_rows_forces<N, T, Clamp>(p_, nl_, law_.pp, dt, earlier_from_[ut], r0, r1, out, touching_[ut]);
+    earlier_rows_forces<N, D, T, Clamp>(p_, nl_, law_.pp, dt, earlier_from_[ut], r0, r1, out, touching_[ut]);
   std::vector<double>& history = nl_.history();
   const auto own_end = static_cast<std::int32_t>(r1);
-  long contacts = pair_forces<N, T, Clamp, true>(p_, nl_, law_.pp, dt, r0, d, out, touching_[ut],
+  long contacts = pair_forces<N, D, T, Clamp, true>(p_, nl_, law_.pp, dt, r0, d, out, touching_[ut],
                                                  {history.data(), 0, own_end});
   if (d < r1) {  // only with a spring history (else d == r1)
     const std::int32_t k0 = nl_.row_start()[d], k1 = nl_.row_start()[r1];
     std::vector<double>& copy = deferred_xi_[ut];
     copy.assign(history.begin() + k0, history.begin() + k1);
-    contacts += pair_forces<N, T, Clamp, true>(p_, nl_, law_.pp, dt, d, r1, out, touching_[ut], {copy.data(), k0, own_end});
+    contacts += pair_forces<N, D, T, Clamp, true>(p_, nl_, law_.pp, dt, d, r1, out, touching_[ut], {copy.data(), k0, own_end});
   }
   clock_[ut].entries += nl_.row_start()[r1] - nl_.row_start()[r0];
   // Walls of this block's particles (candidates are in ascending order).
@@ -251,35 +255,21 @@ void NativeBackend::force_block(int t) {
   log.clear();
   const std::size_t w0 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r0)) - cand);
   const std::size_t w1 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r1)) - cand);
-  contacts += wall_forces<N, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, cand, w0, w1, log);
+  contacts += wall_forces<N, D, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, cand, w0, w1, log);
   thread_contacts_[ut] = contacts;
 #endif
 }
 
-template <NormalRole N, TangentialRole T>
-NativeBackend::ForceBlock NativeBackend::pick_clamp_record() const {
-  if (law_.clamp) return record_ ? &NativeBackend::force_block<N, T, true, true> : &NativeBackend::force_block<N, T, true, false>;
-  return record_ ? &NativeBackend::force_block<N, T, false, true> : &NativeBackend::force_block<N, T, false, false>;
-}
-
+/// The force pass's instantiation for the kernels, the clamp and the wall-load recording: picked
+/// once per step (with_kernels), never per contact.
 NativeBackend::ForceBlock NativeBackend::pick_force_block() const {
-  // The model is resolved once; this switch picks the instantiation, never per contact.
-  const bool hertz = law_.model.normal == NormalRole::Hertz;
-  switch (tangential_) {
-    case TangentialRole::SpringCoulomb:
-      return hertz ? pick_clamp_record<NormalRole::Hertz, TangentialRole::SpringCoulomb>()
-                   : pick_clamp_record<NormalRole::Linear, TangentialRole::SpringCoulomb>();
-    case TangentialRole::Mindlin:
-      return hertz ? pick_clamp_record<NormalRole::Hertz, TangentialRole::Mindlin>()
-                   : pick_clamp_record<NormalRole::Linear, TangentialRole::Mindlin>();
-    case TangentialRole::ViscousCoulomb:
-      return hertz ? pick_clamp_record<NormalRole::Hertz, TangentialRole::ViscousCoulomb>()
-                   : pick_clamp_record<NormalRole::Linear, TangentialRole::ViscousCoulomb>();
-    case TangentialRole::None:
-      break;
-  }
-  return hertz ? pick_clamp_record<NormalRole::Hertz, TangentialRole::None>()
-               : pick_clamp_record<NormalRole::Linear, TangentialRole::None>();
+  return with_kernels(kernels_, [&]<NormalModel N, DampingModel D, TangentialModel T>() {
+    return with_flag(law_.clamp, [&]<bool Clamp>() {
+      return with_flag(record_, [&]<bool Record>() -> ForceBlock {
+        return &NativeBackend::force_block<N, D, T, Clamp, Record>;
+      });
+    });
+  });
 }
 
 /// The serial part of a force pass: the container's geometry at t, the wall candidates, and (on
@@ -693,9 +683,9 @@ nlohmann::json NativeBackend::active() const {
   for (const auto& d : deferred_xi_) bytes += d.capacity() * sizeof(double);
   for (const auto& l : thread_loads_) bytes += l.fx.capacity() * (2 * sizeof(double) + 2);
   return {{"contact_model", law_.model.name},
-          {"force_kernels", {{"normal", to_string(law_.model.normal)},
-                             {"damping", to_string(law_.model.damping)},
-                             {"tangential", to_string(tangential_)},
+          {"force_kernels", {{"normal", std::string(to_string(kernels_.normal))},
+                             {"damping", std::string(to_string(kernels_.damping))},
+                             {"tangential", std::string(to_string(kernels_.tangential))},
                              {"normal_force_clamped", law_.clamp}}},
           {"tangential_history", history},
           {"rotation", rotation_},
@@ -767,9 +757,8 @@ void check_native_time_step(const Scene& s, const ResolvedContact& law) {
 }
 
 std::vector<std::string> native_ignored_fields(const Scene& scene) {
-  // Box2D's own section, and the tangential spring of models that have none.
-  const ContactModelDef& m = find_contact_model(scene.contact_model, "/contact_model");
-  const bool spring = m.keeps_tangential_history();
+  // Box2D's own section, and the material parameters no sub-model of the scene's model reads.
+  const ContactModel m = find_contact_model(scene.contact_model, "/contact_model");
   std::vector<std::string> out;
   for (const auto& leaf : scene.leaves) {
     bool box2d = leaf.rfind("/box2d", 0) == 0;
@@ -778,8 +767,8 @@ std::vector<std::string> native_ignored_fields(const Scene& scene) {
       return leaf.rfind("/materials", 0) == 0 && leaf.size() > sfx.size() &&
              leaf.compare(leaf.size() - sfx.size(), sfx.size(), sfx) == 0;
     };
-    bool unused_spring = ends("/k_t") && !spring;
-    bool unused_mu = ends("/mu") && m.tangential == TangentialRole::None;
+    bool unused_spring = ends("/k_t") && !m.reads_param(kTangentialStiffness);
+    bool unused_mu = ends("/mu") && !m.reads_param(kFriction);
     if (box2d || unused_spring || unused_mu) out.push_back(leaf);
   }
   return out;

@@ -1,5 +1,7 @@
 #include "contact/contact_law.h"
 
+#include "contact/kernel_dispatch.h"
+
 #include <atomic>
 #include <cmath>
 #include <map>
@@ -22,19 +24,17 @@ namespace {
 
 std::atomic<long> g_integrations{0};
 
-ImpactFigures integrate_normal_impact(const ContactModelDef& model, const PairLaw& law, double m_eff, double v0,
-                                      bool clamp) {
+template <NormalModel N, DampingModel D>
+ImpactFigures integrate_normal_impact(const PairLaw& law, double m_eff, double v0, bool clamp) {
   ++g_integrations;
-  // RK4 on m delta'' = -F(delta, delta'), from delta = 0, delta' = v0 until delta < 0 (or F < 0 when clamped).
+  // RK4 on m delta'' = -F(delta, delta'), from delta = 0, delta' = v0 until delta < 0 (or F < 0 when
+  // clamped); F is the force pass's own normal law (normal_force.h), unclamped: the clamped
+  // contact's end is found from the sign of F.
   auto force = [&](double d, double dd) {
-    if (model.normal == NormalRole::Linear) return law.k_n * d + law.nu_n * dd;
-    double dp = std::max(d, 0.0);
-    return law.k_n * dp * std::sqrt(dp) + law.nu_n * std::sqrt(std::sqrt(dp)) * dd;
+    return normal_force<N, D, false>(NormalKernel<N>::integration_overlap(d), dd, law);
   };
-  // Time scale estimate for the step: linear period, or the Hertz undamped time.
-  double t_est = model.normal == NormalRole::Linear
-                     ? std::numbers::pi * std::sqrt(m_eff / law.k_n)
-                     : 3.2145 * std::pow(m_eff / law.k_n, 0.4) * std::pow(v0, -0.2);
+  // Time scale estimate for the step: the spring's undamped contact time.
+  const double t_est = NormalKernel<N>::undamped_contact_time(m_eff, law.k_n, v0);
   const double h = t_est / 20000;
   double d = 0, v = v0, t = 0;
   for (long i = 0; i < 10000000; ++i) {
@@ -57,20 +57,27 @@ ImpactFigures integrate_normal_impact(const ContactModelDef& model, const PairLa
   return {m_eff, NAN, NAN};
 }
 
+ImpactFigures integrate_normal_impact(const ContactModel& model, const PairLaw& law, double m_eff, double v0,
+                                      bool clamp) {
+  return with_normal_kernels(model, [&]<NormalModel N, DampingModel D>() {
+    return integrate_normal_impact<N, D>(law, m_eff, v0, clamp);
+  });
+}
+
 }  // namespace
 
 long normal_impact_integrations() { return g_integrations.load(); }
 
-ImpactFigures simulate_normal_impact(const ContactModelDef& model, const PairLaw& law, double m_eff, double v0,
+ImpactFigures simulate_normal_impact(const ContactModel& model, const PairLaw& law, double m_eff, double v0,
                                      bool clamp) {
   // A pure function of these inputs, and a Hertz calibration integrates ~10^2 impacts of ~10^4 RK4
   // steps (about a second): `shaker run` resolves the law in its spec check, in the backend and for
   // the observers, so the figures are remembered (bitwise the same: the same integration). The
-  // force depends on the normal role, k_n and nu_n only.
-  using Key = std::tuple<int, double, double, double, double, bool>;
+  // force depends on the normal and damping sub-models, k_n and nu_n only.
+  using Key = std::tuple<int, int, double, double, double, double, bool>;
   static std::mutex mutex;
   static std::map<Key, ImpactFigures> memo;
-  const Key key{static_cast<int>(model.normal), law.k_n, law.nu_n, m_eff, v0, clamp};
+  const Key key{static_cast<int>(model.normal), static_cast<int>(model.damping), law.k_n, law.nu_n, m_eff, v0, clamp};
   const bool finite = std::isfinite(law.k_n) && std::isfinite(law.nu_n) && std::isfinite(m_eff) && std::isfinite(v0);
   if (finite) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -98,7 +105,7 @@ PairLaw linear_law(const MaterialPair& m, double m_eff_mean, bool clamp) {
 
 /// Hertz spring + Hertz dashpot matching (e, t_c) at v_ref for m_eff: bisection on the dashpot for e,
 /// fixed-point on the stiffness for t_c (t_c scales as k^(-2/5)).
-PairLaw calibrate_hertz(const ContactModelDef& model, const PairLaw& lin, double m_eff, double e, double t_c,
+PairLaw calibrate_hertz(const ContactModel& model, const PairLaw& lin, double m_eff, double e, double t_c,
                         double v_ref, bool clamp) {
   PairLaw p = lin;
   p.k_n = m_eff * std::pow(3.2145 / t_c, 2.5) * std::pow(v_ref, -0.5);  // undamped Hertz t_c
@@ -137,22 +144,22 @@ ResolvedContact resolve_contact(const Scene& s) {
   r.v_ref = s.vibration.active() ? s.vibration.amplitude * 2 * std::numbers::pi * s.vibration.frequency : 0.1;
 
   r.pp = lin_pp, r.pw = lin_pw;
-  if (r.model.normal == NormalRole::Hertz) {
+  if (r.model.normal == NormalModel::Hertz) {
     r.pp = calibrate_hertz(r.model, lin_pp, m_pp, ref_pp.e, ref_pp.t_c, r.v_ref, r.clamp);
     r.pw = calibrate_hertz(r.model, lin_pw, m_pw, ref_pw.e, ref_pw.t_c, r.v_ref, r.clamp);
   }
-  if (r.model.tangential == TangentialRole::ViscousCoulomb) {
+  if (r.model.reads_param(kTangentialViscosity)) {
     // Slip of a sticking contact relaxes at rate 3.5 gamma_t / m_eff; match it to the normal omega_0.
     double f = rotational_factor(s.particles.inertia);
     r.pp.gamma_t = m_pp * ref_pp.omega0 / f;
     r.pw.gamma_t = m_pw * ref_pw.omega0 / f;
   }
-  if (r.model.tangential == TangentialRole::None) r.pp.mu = r.pw.mu = 0, r.pp.k_t = r.pw.k_t = 0;
+  if (!r.model.reads_param(kFriction)) r.pp.mu = r.pw.mu = 0, r.pp.k_t = r.pw.k_t = 0;  // frictionless
 
   auto figures = [&](const PairLaw& law, double m_eff) {
     return simulate_normal_impact(r.model, law, m_eff, r.v_ref, r.clamp);
   };
-  if (r.model.normal == NormalRole::Linear) {
+  if (r.model.normal == NormalModel::Linear && r.model.damping == DampingModel::ConstantDashpot) {  // closed form
     auto lf = [&](const PairLaw& law, double m_eff) {
       LinearImpact li = linear_impact(law.k_n, law.nu_n, m_eff, r.clamp);
       return ImpactFigures{m_eff, li.e, li.t_c};
@@ -183,7 +190,7 @@ ResolvedContact resolve_contact(const Scene& s) {
                              : pair_effective_mass(s, s.particles.d_min, 0);
     // Hertz: use the stiffness at the peak overlap of an impact at 4 v_ref (conservative).
     double k_eff = law.k_n, kt_eff = law.k_t, nu_eff = law.nu_n;
-    if (r.model.normal == NormalRole::Hertz) {
+    if (r.model.normal == NormalModel::Hertz) {
       double v = 4 * r.v_ref;
       double dmax = std::pow(1.25 * m_eff * v * v / law.k_n, 0.4);
       k_eff = 1.5 * law.k_n * std::sqrt(dmax);
@@ -193,11 +200,11 @@ ResolvedContact resolve_contact(const Scene& s) {
     double zeta = nu_eff / (2 * std::sqrt(k_eff * m_eff));
     consider(pass == 0 ? "particle-particle normal (d_min pair)" : "particle-wall normal (d_min)",
              std::sqrt(k_eff / m_eff), zeta);
-    if (r.model.keeps_tangential_history() && kt_eff > 0)
+    if (r.model.reads_param(kTangentialStiffness) && kt_eff > 0)  // a tangential spring
       consider(pass == 0 ? "particle-particle tangential-rotational (d_min pair)"
                          : "particle-wall tangential-rotational (d_min)",
                std::sqrt(f_rot * kt_eff / m_eff), 0);
-    if (r.model.tangential == TangentialRole::ViscousCoulomb && law.gamma_t > 0)
+    if (r.model.reads_param(kTangentialViscosity) && law.gamma_t > 0)
       // Explicit viscous slip relaxation: stable for rate * dt < 2.
       r.dt_stable = std::min(r.dt_stable, 2.0 * m_eff / (f_rot * law.gamma_t));
   }
@@ -228,9 +235,9 @@ nlohmann::json ResolvedContact::to_json() const {
   };
   return {{"name", model.name},
           {"description", model.description},
-          {"roles", {{"normal", to_string(model.normal)},
-                     {"damping", to_string(model.damping)},
-                     {"tangential", to_string(model.tangential)}}},
+          {"roles", {{"normal", std::string(to_string(model.normal))},
+                     {"damping", std::string(to_string(model.damping))},
+                     {"tangential", std::string(to_string(model.tangential))}}},
           {"normal_force_clamped", clamp},
           {"coulomb_cap", "|F_t| <= mu * max(F_n, 0)"},
           {"particle_particle", pair(pp)},

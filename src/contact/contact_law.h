@@ -8,18 +8,10 @@
 
 #include "contact/contact_model.h"
 #include "contact/linear_contact.h"
+#include "contact/pair_law.h"
 #include "scene/scene.h"
 
 namespace shaker {
-
-/// Kernel parameters of one pair type. Units depend on the role (stated per field).
-struct PairLaw {
-  double k_n = 0;      ///< linear: N/m; hertz: N/m^1.5 (F = k_n delta^1.5)
-  double nu_n = 0;     ///< constant dashpot: N s/m; hertz dashpot: N s/m^1.25 (F = nu_n delta^0.25 ddelta)
-  double k_t = 0;      ///< spring_coulomb: N/m; mindlin: N/m^1.5 (stiffness k_t sqrt(delta))
-  double mu = 0;       ///< Coulomb coefficient
-  double gamma_t = 0;  ///< viscous_coulomb: N s/m
-};
 
 /// Restitution and contact time of a pair at a reference impact speed, as the resolved law gives them.
 struct ImpactFigures {
@@ -27,7 +19,7 @@ struct ImpactFigures {
 };
 
 struct ResolvedContact {
-  ContactModelDef model;
+  ContactModel model;
   bool clamp = false;     ///< normal force clamped at >= 0
   PairLaw pp, pw;
   double v_ref = 0;       ///< reference impact speed of the calibration (m/s)
@@ -42,9 +34,10 @@ struct ResolvedContact {
 /// directly; every other model is calibrated to the paper model's mean-pair e and t_c at v_ref.
 ResolvedContact resolve_contact(const Scene& scene);
 
-/// Normal impact of a resolved law by fine numerical integration (any normal/damping role).
-/// Remembered per inputs (a calibration integrates many): the same figures for the same inputs.
-ImpactFigures simulate_normal_impact(const ContactModelDef& model, const PairLaw& law, double m_eff, double v0,
+/// Normal impact of a resolved law by fine numerical integration (RK4 on the normal and damping
+/// sub-models' kernels, normal_force.h). Remembered per inputs (a calibration integrates many):
+/// the same figures for the same inputs.
+ImpactFigures simulate_normal_impact(const ContactModel& model, const PairLaw& law, double m_eff, double v0,
                                      bool clamp);
 /// How many impacts simulate_normal_impact has integrated in this process (not remembered ones).
 long normal_impact_integrations();

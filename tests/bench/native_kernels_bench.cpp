@@ -70,7 +70,7 @@ void PairForcesSpringCoulomb(benchmark::State& state) {
   TouchingPairs scratch;
   long touching = 0;
   for (auto _ : state) {
-    touching = pair_forces<NormalRole::Linear, TangentialRole::SpringCoulomb, false>(
+    touching = pair_forces<NormalModel::Linear, DampingModel::ConstantDashpot, TangentialModel::SpringCoulomb, false>(
         p, nl, table1_pp(), 3.5e-6, 0, n, {p.fx.data(), p.fy.data(), p.tq.data()}, scratch,
         {nl.history().data(), 0, INT32_MAX});
     benchmark::DoNotOptimize(p.fx.data());
@@ -111,7 +111,7 @@ void WallForcesOfCandidates(benchmark::State& state) {
   WallLoadSum loads{totals};
   const PairLaw pw{10580, 1.667e-2, 10580, 1.0, 0};
   for (auto _ : state) {
-    auto c = wall_forces<NormalRole::Linear, TangentialRole::SpringCoulomb, false, true>(
+    auto c = wall_forces<NormalModel::Linear, DampingModel::ConstantDashpot, TangentialModel::SpringCoulomb, false, true>(
         p, pw, g, wc, 3.5e-6, cand.index().data(), 0, cand.index().size(), loads);
     benchmark::DoNotOptimize(c);
   }

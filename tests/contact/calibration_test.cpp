@@ -39,14 +39,14 @@ std::pair<double, double> dem_pair_impact(const std::string& model, double v) {
 }
 
 TEST(ContactCalibration, EveryModelMatchesMeanPairRestitutionAndContactTime) {
-  for (const auto& m : contact_model_table()) {
+  for (const std::string& name : contact_model_names()) {
     auto spec = baseline();
-    spec["contact_model"] = m.name;
+    spec["contact_model"] = name;
     ResolvedContact law = resolve_contact(parse_scene(spec));
-    EXPECT_NEAR(law.pp_mean.e, 0.800, 0.001) << m.name;
-    EXPECT_NEAR(law.pp_mean.t_c / 3.5036e-5, 1.0, 0.005) << m.name;
-    EXPECT_NEAR(law.pw_mean.e, 0.800, 0.001) << m.name;
-    EXPECT_NEAR(law.pw_mean.t_c / 3.503e-5, 1.0, 0.005) << m.name;
+    EXPECT_NEAR(law.pp_mean.e, 0.800, 0.001) << name;
+    EXPECT_NEAR(law.pp_mean.t_c / 3.5036e-5, 1.0, 0.005) << name;
+    EXPECT_NEAR(law.pw_mean.e, 0.800, 0.001) << name;
+    EXPECT_NEAR(law.pw_mean.t_c / 3.503e-5, 1.0, 0.005) << name;
     EXPECT_NEAR(law.v_ref, 0.12566, 1e-4);
   }
 }
