@@ -17,61 +17,19 @@
 #endif
 #include <vector>
 
-#include "backend/wall_loads.h"
 #include "contact/normal_force.h"
 #include "contact/tangential_kernels.h"
 #include "native_backend/neighbour_list.h"
 #include "native_backend/particle_arrays.h"
+#include "native_backend/walls.h"
 
 namespace shaker::native {
-
-/// Geometry of the container at the force evaluation (lab frame).
-struct WallGeometry {
-  bool floor = false, left = false, right = false;
-  double y_floor = 0;       ///< m
-  double v_wall = 0;        ///< vertical velocity of the container (m/s)
-  double width = 0;         ///< m; left wall at x = 0, right at x = width
-  double top = 0;           ///< lab y of the side walls' top (m)
-};
-
-/// Per-particle tangential spring elongation for each wall (empty when no history is kept) and the
-/// contact flags used to count onsets (bit w set = touching wall w).
-struct WallContacts {
-  std::vector<double> xi[3];
-  std::vector<std::uint8_t> touching;
-};
 
 /// Force and torque accumulators: the particle arrays' own.
 struct ForceBuffer {
   double* fx;
   double* fy;
   double* tq;
-};
-
-/// Wall loads summed as the contacts come (one thread: in candidate order).
-struct WallLoadSum {
-  WallLoads& loads;
-  void add(int wall, double fx, double fy, bool onset) {
-    WallLoad& l = loads.wall[wall];
-    l.fx += fx, l.fy += fy;
-    ++l.contacts;
-    l.onsets += onset;
-  }
-};
-
-/// One thread's wall contacts in candidate order, summed after the force pass in thread order:
-/// the same additions in the same order as one thread's WallLoadSum, whatever the split.
-struct WallLoadLog {
-  std::vector<std::uint8_t> wall, onset;
-  std::vector<double> fx, fy;
-  void clear() { wall.clear(), onset.clear(), fx.clear(), fy.clear(); }
-  void add(int w, double cfx, double cfy, bool on) {
-    wall.push_back(static_cast<std::uint8_t>(w)), onset.push_back(on), fx.push_back(cfx), fy.push_back(cfy);
-  }
-  void add_to(WallLoads& loads) const {
-    WallLoadSum sum{loads};
-    for (std::size_t e = 0; e < wall.size(); ++e) sum.add(wall[e], fx[e], fy[e], onset[e] != 0);
-  }
 };
 
 /// Where a block's pair pass keeps the spring elongations of its entries (the list's own array,

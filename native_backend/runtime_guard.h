@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "backend/backend.h"
-#include "native_backend/force_pass.h"
 #include "native_backend/neighbour_list.h"
 #include "native_backend/particle_arrays.h"
+#include "native_backend/walls.h"
 
 namespace shaker::native {
 
