@@ -121,16 +121,10 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
 /// division are correctly rounded in a vector lane as in a scalar). xi[hit[h]] is a pair's spring
 /// before the step; its new elongation goes to tp.xi.
 template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp>
-inline void touching_pair_forces(const ParticleArrays& p, const PairLaw& pp, double dt, const double* __restrict xi,
+inline void touching_pair_forces(ConstParticleView p, const PairLaw& pp, double dt, const double* __restrict xi,
                                  TouchingPairs& tp, std::size_t hits) {
   constexpr bool kHistory = kTangentialHistory<T>;
   constexpr bool kTorque = kTangentialForce<T>;
-  const double* __restrict x = p.x.data();
-  const double* __restrict y = p.y.data();
-  const double* __restrict vx = p.vx.data();
-  const double* __restrict vy = p.vy.data();
-  const double* __restrict w = p.w.data();
-  const double* __restrict r = p.r.data();
   const std::int32_t* __restrict hit = tp.entry.data();
   const std::int32_t* __restrict hit_i = tp.i.data();
   const std::int32_t* __restrict hit_j = tp.j.data();
@@ -142,19 +136,19 @@ inline void touching_pair_forces(const ParticleArrays& p, const PairLaw& pp, dou
 #pragma omp simd
   for (std::size_t h = 0; h < hits; ++h) {
     const std::int32_t k = hit[h], i = hit_i[h], j = hit_j[h];
-    const double dx = x[i] - x[j], dy = y[i] - y[j], rs = r[i] + r[j];
+    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], rs = p.r[i] + p.r[j];
     const double dist = std::sqrt(dx * dx + dy * dy), inv = 1.0 / dist;
     const double nx = dx * inv, ny = dy * inv, delta = rs - dist;
-    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
+    const double dvx = p.vx[i] - p.vx[j], dvy = p.vy[i] - p.vy[j];
     const double vn = dvx * nx + dvy * ny;
     const double fn = normal_force<N, D, Clamp>(delta, -vn, pp);
     double ft = 0;
     if constexpr (kTorque) {
-      const double ut = -dvx * ny + dvy * nx - (w[i] * r[i] + w[j] * r[j]);
+      const double ut = -dvx * ny + dvy * nx - (p.w[i] * p.r[i] + p.w[j] * p.r[j]);
       double spring = kHistory ? xi[k] : 0.0;
       ft = TangentialKernel<T>::force(ut, fn, delta, dt, spring, pp);
       if constexpr (kHistory) xin[h] = spring;
-      ti[h] = r[i] * ft, tj[h] = r[j] * ft;
+      ti[h] = p.r[i] * ft, tj[h] = p.r[j] * ft;
     }
     cfx[h] = fn * nx - ft * ny, cfy[h] = fn * ny + ft * nx;
   }
@@ -219,7 +213,7 @@ long pair_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw
                                  nl.partner().data(), xi, k0, k1, touching_pairs.entry.data(), touching_pairs.i.data(),
                                  touching_pairs.j.data());
   touching_pairs.i[hits] = -1;  // no row: the last touching pair ends its row
-  touching_pair_forces<N, D, T, Clamp>(p, pp, dt, xi, touching_pairs, hits);
+  touching_pair_forces<N, D, T, Clamp>(p.view(), pp, dt, xi, touching_pairs, hits);
   accumulate_pairs<kHistory, kTorque, kBounded>(touching_pairs, hits, target.own_end, xi, out.fx, out.fy, out.tq);
   return static_cast<long>(hits);
 }
@@ -257,7 +251,7 @@ void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const
   // The springs before the step, read from the list (absolute entries): their rows' thread writes
   // its new ones elsewhere until the force pass ends (see NativeBackend::force_block).
   const double* xi = kHistory ? nl.history().data() : nullptr;
-  touching_pair_forces<N, D, T, Clamp>(p, pp, dt, xi, tp, hits);
+  touching_pair_forces<N, D, T, Clamp>(p.view(), pp, dt, xi, tp, hits);
   for (std::size_t h = 0; h < hits; ++h) {
     const auto j = static_cast<std::size_t>(tp.j[h]);
     out.fx[j] -= tp.fx[h], out.fy[j] -= tp.fy[h];
@@ -270,50 +264,44 @@ void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const
 /// drives the convection). Returns the number of particle-wall contacts; `loads` (a WallLoadSum
 /// or WallLoadLog) gets each contact in candidate order when Record.
 template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool Record, class Loads>
-long wall_forces(ParticleArrays& p, const PairLaw& pw, const WallGeometry& g, WallContacts& wc, double dt,
+long wall_forces(ParticleView p, const PairLaw& pw, const WallGeometry& g, WallContacts& wc, double dt,
                  const std::int32_t* idx, std::size_t c0, std::size_t c1, Loads& loads) {
   constexpr bool kHistory = kTangentialHistory<T>;
   constexpr bool kTorque = kTangentialForce<T>;
-  const double* __restrict x = p.x.data();
-  const double* __restrict y = p.y.data();
-  const double* __restrict vx = p.vx.data();
-  const double* __restrict vy = p.vy.data();
-  const double* __restrict w = p.w.data();
-  const double* __restrict r = p.r.data();
   long touching = 0;
   for (std::size_t c = c0; c < c1; ++c) {
     const std::size_t i = static_cast<std::size_t>(idx[c]);
     std::uint8_t now = 0;
-    const bool near_floor = g.floor && y[i] - r[i] < g.y_floor;
-    const bool below_top = y[i] <= g.top;
-    const bool near_left = g.left && below_top && x[i] < r[i];
-    const bool near_right = g.right && below_top && x[i] > g.width - r[i];
+    const bool near_floor = g.floor && p.y[i] - p.r[i] < g.y_floor;
+    const bool below_top = p.y[i] <= g.top;
+    const bool near_left = g.left && below_top && p.x[i] < p.r[i];
+    const bool near_right = g.right && below_top && p.x[i] > g.width - p.r[i];
     if (near_floor | near_left | near_right) {
       for (int wall = 0; wall < 3; ++wall) {
         double nx, ny, delta;
         if (wall == 0) {
           if (!near_floor) continue;
-          nx = 0, ny = 1, delta = r[i] - (y[i] - g.y_floor);
+          nx = 0, ny = 1, delta = p.r[i] - (p.y[i] - g.y_floor);
         } else if (wall == 1) {
           if (!near_left) continue;
-          nx = 1, ny = 0, delta = r[i] - x[i];
+          nx = 1, ny = 0, delta = p.r[i] - p.x[i];
         } else {
           if (!near_right) continue;
-          nx = -1, ny = 0, delta = r[i] - (g.width - x[i]);
+          nx = -1, ny = 0, delta = p.r[i] - (g.width - p.x[i]);
         }
         now |= static_cast<std::uint8_t>(1u << wall);
-        const double dvx = vx[i], dvy = vy[i] - g.v_wall;
+        const double dvx = p.vx[i], dvy = p.vy[i] - g.v_wall;
         const double vn = dvx * nx + dvy * ny;
         const double fn = normal_force<N, D, Clamp>(delta, -vn, pw);
         double ft = 0;
         if constexpr (kTorque) {
-          const double ut = -dvx * ny + dvy * nx - w[i] * r[i];
+          const double ut = -dvx * ny + dvy * nx - p.w[i] * p.r[i];
           double unused = 0;
           ft = TangentialKernel<T>::force(ut, fn, delta, dt, kHistory ? wc.xi[wall][i] : unused, pw);
         }
         const double cfx = fn * nx - ft * ny, cfy = fn * ny + ft * nx;
         p.fx[i] += cfx, p.fy[i] += cfy;
-        if constexpr (kTorque) p.tq[i] -= r[i] * ft;
+        if constexpr (kTorque) p.tq[i] -= p.r[i] * ft;
         if constexpr (Record) loads.add(wall, cfx, cfy, !(wc.touching[i] & (1u << wall)));
       }
     }

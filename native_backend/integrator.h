@@ -1,8 +1,11 @@
 #pragma once
-// Velocity Verlet stages on a block of particles [i0, i1). Free functions with restrict-qualified
-// arrays so the compiler may vectorise them (a lambda capturing pointers loses that information).
+// Velocity Verlet stages on a block of particles [i0, i1). Free functions taking the particle
+// arrays as a ParticleView by value (restrict-qualified members) so the compiler may vectorise
+// them (a lambda capturing pointers, or a view through a reference, loses that information).
 
 #include <cstddef>
+
+#include "native_backend/particle_arrays.h"
 
 namespace shaker::native {
 
@@ -11,47 +14,43 @@ namespace shaker::native {
 /// previous step's second half kick (deferred, see NativeBackend::step) is applied first: the same
 /// two additions in the same order as two separate passes, so the same bits. Returns true when
 /// some particle has moved more than sqrt(limit2) from its position at the last neighbour-list
-/// build.
+/// build (xr, yr).
 template <bool kPendingKick>
-inline bool kick_drift(std::size_t i0, std::size_t i1, double h, double dt, double* __restrict x,
-                       double* __restrict y, double* __restrict vx, double* __restrict vy, double* __restrict fx,
-                       double* __restrict fy, const double* __restrict im, const double* __restrict m, double g,
+inline bool kick_drift(std::size_t i0, std::size_t i1, double h, double dt, ParticleView p, double g,
                        const double* __restrict xr, const double* __restrict yr, double limit2) {
   int moved = 0;  // integer OR: vectorises, unlike a max over doubles without fast-math
   for (std::size_t i = i0; i < i1; ++i) {
     if constexpr (kPendingKick) {
-      vx[i] += h * fx[i] * im[i];
-      vy[i] += h * fy[i] * im[i];
+      p.vx[i] += h * p.fx[i] * p.inv_m[i];
+      p.vy[i] += h * p.fy[i] * p.inv_m[i];
     }
-    vx[i] += h * fx[i] * im[i];
-    vy[i] += h * fy[i] * im[i];
-    fx[i] = 0, fy[i] = -g * m[i];
-    x[i] += dt * vx[i];
-    y[i] += dt * vy[i];
-    const double dx = x[i] - xr[i], dy = y[i] - yr[i];
+    p.vx[i] += h * p.fx[i] * p.inv_m[i];
+    p.vy[i] += h * p.fy[i] * p.inv_m[i];
+    p.fx[i] = 0, p.fy[i] = -g * p.m[i];
+    p.x[i] += dt * p.vx[i];
+    p.y[i] += dt * p.vy[i];
+    const double dx = p.x[i] - xr[i], dy = p.y[i] - yr[i];
     moved |= dx * dx + dy * dy > limit2;
   }
   return moved != 0;
 }
 
 /// v += (h/m) F.
-inline void kick(std::size_t i0, std::size_t i1, double h, double* __restrict vx, double* __restrict vy,
-                 const double* __restrict fx, const double* __restrict fy, const double* __restrict im) {
+inline void kick(std::size_t i0, std::size_t i1, double h, ParticleView p) {
   for (std::size_t i = i0; i < i1; ++i) {
-    vx[i] += h * fx[i] * im[i];
-    vy[i] += h * fy[i] * im[i];
+    p.vx[i] += h * p.fx[i] * p.inv_m[i];
+    p.vy[i] += h * p.fy[i] * p.inv_m[i];
   }
 }
 
 /// omega += (h/I) torque, twice with kPendingKick (the deferred half kick first); with kReset,
 /// then torque = 0 (see kick_drift).
 template <bool kPendingKick, bool kReset>
-inline void kick_rotation(std::size_t i0, std::size_t i1, double h, double* __restrict w, double* __restrict tq,
-                          const double* __restrict iI) {
+inline void kick_rotation(std::size_t i0, std::size_t i1, double h, ParticleView p) {
   for (std::size_t i = i0; i < i1; ++i) {
-    if constexpr (kPendingKick) w[i] += h * tq[i] * iI[i];
-    w[i] += h * tq[i] * iI[i];
-    if constexpr (kReset) tq[i] = 0;
+    if constexpr (kPendingKick) p.w[i] += h * p.tq[i] * p.inv_I[i];
+    p.w[i] += h * p.tq[i] * p.inv_I[i];
+    if constexpr (kReset) p.tq[i] = 0;
   }
 }
 

@@ -8,6 +8,30 @@
 
 namespace shaker::native {
 
+/// The arrays' data, restrict-qualified, for the hot loops: the one place where they are unpacked.
+/// Take it BY VALUE: GCC (12) honours `restrict` on the members of a struct parameter passed by
+/// value, so the loops vectorise without run-time alias checks, but not through a reference to
+/// one. Without it the kick-drift sweep (ten arrays) would need dozens of run-time alias checks,
+/// more than GCC versions a loop for (10), and would not vectorise.
+/// T is double, or const double for a read-only view.
+template <class T>
+struct ParticleSpan {
+  T* __restrict x;
+  T* __restrict y;
+  T* __restrict vx;
+  T* __restrict vy;
+  T* __restrict w;
+  T* __restrict fx;
+  T* __restrict fy;
+  T* __restrict tq;
+  const double* __restrict r;
+  const double* __restrict inv_m;
+  const double* __restrict inv_I;
+  const double* __restrict m;
+};
+using ParticleView = ParticleSpan<double>;
+using ConstParticleView = ParticleSpan<const double>;
+
 struct ParticleArrays {
   std::vector<double> x, y, vx, vy, w;   ///< position (m), velocity (m/s), angular velocity (rad/s)
   std::vector<double> fx, fy, tq;        ///< force (N) and torque (N m) of the current step
@@ -18,6 +42,14 @@ struct ParticleArrays {
   std::array<std::vector<double>*, 12> all() { return {&x, &y, &vx, &vy, &w, &fx, &fy, &tq, &r, &inv_m, &inv_I, &m}; }
   void resize(std::size_t n) {
     for (auto* v : all()) v->assign(n, 0.0);
+  }
+  ParticleView view() {
+    return {x.data(), y.data(), vx.data(), vy.data(), w.data(), fx.data(), fy.data(), tq.data(),
+            r.data(), inv_m.data(), inv_I.data(), m.data()};
+  }
+  ConstParticleView view() const {
+    return {x.data(), y.data(), vx.data(), vy.data(), w.data(), fx.data(), fy.data(), tq.data(),
+            r.data(), inv_m.data(), inv_I.data(), m.data()};
   }
 };
 

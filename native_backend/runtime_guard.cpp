@@ -102,18 +102,13 @@ std::optional<NumericalFailure> find_failure(const ParticleArrays& p, const Neig
 
 }  // namespace
 
-GuardScreen screen_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g, const GuardLimits& lim,
-                          std::size_t i0, std::size_t i1) {
+namespace {
+
+/// screen_guards on a view (by value: its restrict-qualified members hold, see ParticleSpan).
+GuardScreen screen(ConstParticleView p, const NeighbourList& nl, const WallGeometry& g, const GuardLimits& lim,
+                   std::size_t i0, std::size_t i1) {
   // The same predicates as find_failure, in loops the compiler vectorises (no early exit, no
   // message): a healthy state, the common case, costs a few sweeps.
-  const double* __restrict x = p.x.data();
-  const double* __restrict y = p.y.data();
-  const double* __restrict vx = p.vx.data();
-  const double* __restrict vy = p.vy.data();
-  const double* __restrict w = p.w.data();
-  const double* __restrict r = p.r.data();
-  const double* __restrict mass = p.m.data();
-  const double* __restrict inv_I = p.inv_I.data();
   int flagged = 0;
   double worst = 0, ke = 0;
   const double big = std::numeric_limits<double>::max();
@@ -121,18 +116,18 @@ GuardScreen screen_guards(const ParticleArrays& p, const NeighbourList& nl, cons
   // screen; find_failure decides with the serial sum.
 #pragma omp simd reduction(| : flagged) reduction(max : worst) reduction(+ : ke)
   for (std::size_t i = i0; i < i1; ++i) {
-    ke += 0.5 * mass[i] * (vx[i] * vx[i] + vy[i] * vy[i]) + (inv_I[i] > 0 ? 0.5 * w[i] * w[i] / inv_I[i] : 0.0);
+    ke += 0.5 * p.m[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + (p.inv_I[i] > 0 ? 0.5 * p.w[i] * p.w[i] / p.inv_I[i] : 0.0);
     // |v| <= max is false for NaN and infinities: std::isfinite, in a form that vectorises.
-    const bool finite = std::abs(x[i]) <= big && std::abs(y[i]) <= big && std::abs(vx[i]) <= big &&
-                        std::abs(vy[i]) <= big && std::abs(w[i]) <= big;
-    const bool out = (g.left && x[i] < -r[i]) || (g.right && x[i] > g.width + r[i]) || (g.floor && y[i] < g.y_floor - r[i]);
-    const bool fast = std::sqrt(vx[i] * vx[i] + vy[i] * vy[i]) * lim.dt > 0.25 * 2 * r[i];
+    const bool finite = std::abs(p.x[i]) <= big && std::abs(p.y[i]) <= big && std::abs(p.vx[i]) <= big &&
+                        std::abs(p.vy[i]) <= big && std::abs(p.w[i]) <= big;
+    const bool out = (g.left && p.x[i] < -p.r[i]) || (g.right && p.x[i] > g.width + p.r[i]) || (g.floor && p.y[i] < g.y_floor - p.r[i]);
+    const bool fast = std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) * lim.dt > 0.25 * 2 * p.r[i];
     flagged |= static_cast<int>(!finite || out || fast);
-    const double d = 2 * r[i];
-    const double floor_frac = g.floor ? (r[i] - (y[i] - g.y_floor)) / d : 0.0;
-    const bool side = y[i] <= g.top;
-    const double left_frac = g.left && side ? (r[i] - x[i]) / d : 0.0;
-    const double right_frac = g.right && side ? (r[i] - (g.width - x[i])) / d : 0.0;
+    const double d = 2 * p.r[i];
+    const double floor_frac = g.floor ? (p.r[i] - (p.y[i] - g.y_floor)) / d : 0.0;
+    const bool side = p.y[i] <= g.top;
+    const double left_frac = g.left && side ? (p.r[i] - p.x[i]) / d : 0.0;
+    const double right_frac = g.right && side ? (p.r[i] - (g.width - p.x[i])) / d : 0.0;
     worst = std::max(worst, std::max(floor_frac, std::max(left_frac, right_frac)));
   }
   if (!flagged) {  // (non-finite positions would make the overlaps meaningless)
@@ -142,12 +137,20 @@ GuardScreen screen_guards(const ParticleArrays& p, const NeighbourList& nl, cons
 #pragma omp simd reduction(max : worst)
     for (std::size_t k = k0; k < k1; ++k) {
       const std::int32_t i = owner[k], j = partner[k];
-      const double dx = x[i] - x[j], dy = y[i] - y[j];
-      const double delta = r[i] + r[j] - std::sqrt(dx * dx + dy * dy);
-      worst = std::max(worst, delta / (2 * std::min(r[i], r[j])));
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
+      const double delta = p.r[i] + p.r[j] - std::sqrt(dx * dx + dy * dy);
+      worst = std::max(worst, delta / (2 * std::min(p.r[i], p.r[j])));
     }
   }
   return {flagged != 0, worst, ke};
+}
+
+
+}  // namespace
+
+GuardScreen screen_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g, const GuardLimits& lim,
+                          std::size_t i0, std::size_t i1) {
+  return screen(p.view(), nl, g, lim, i0, i1);
 }
 
 void GuardScreen::merge(const GuardScreen& o) {

@@ -41,27 +41,17 @@ void NativeBackend::step() {
 /// sweeps which particles cannot change a bit. True when one moved past skin/2.
 bool NativeBackend::first_half(std::size_t i0, std::size_t i1, bool pending) {
   const double dt = plan_.dt, h = 0.5 * dt;
-  double* __restrict x = p_.x.data();
-  double* __restrict y = p_.y.data();
-  double* __restrict vx = p_.vx.data();
-  double* __restrict vy = p_.vy.data();
-  double* __restrict w = p_.w.data();
-  double* __restrict fx = p_.fx.data();
-  double* __restrict fy = p_.fy.data();
-  double* __restrict tq = p_.tq.data();
-  const double* __restrict im = p_.inv_m.data();
-  const double* __restrict m = p_.m.data();
-  const double* __restrict iI = p_.inv_I.data();
+  const ParticleView p = p_.view();
   const double* xr = nl_.x_ref();
   const double* yr = nl_.y_ref();
   const double lim2 = nl_.rebuild_threshold2(), g = scene_.gravity;
   bool moved;
   if (pending) {
-    moved = kick_drift<true>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, m, g, xr, yr, lim2);
-    if (rotation_) kick_rotation<true, true>(i0, i1, h, w, tq, iI);
+    moved = kick_drift<true>(i0, i1, h, dt, p, g, xr, yr, lim2);
+    if (rotation_) kick_rotation<true, true>(i0, i1, h, p);
   } else {
-    moved = kick_drift<false>(i0, i1, h, dt, x, y, vx, vy, fx, fy, im, m, g, xr, yr, lim2);
-    if (rotation_) kick_rotation<false, true>(i0, i1, h, w, tq, iI);
+    moved = kick_drift<false>(i0, i1, h, dt, p, g, xr, yr, lim2);
+    if (rotation_) kick_rotation<false, true>(i0, i1, h, p);
   }
   return moved;
 }
@@ -76,16 +66,8 @@ void NativeBackend::apply_pending_kick() {
 /// split cannot change a bit).
 void NativeBackend::second_half_kick(std::size_t i0, std::size_t i1) {
   const double h = 0.5 * plan_.dt;
-  double* vx = p_.vx.data();
-  double* vy = p_.vy.data();
-  double* w = p_.w.data();
-  const double* fx = p_.fx.data();
-  const double* fy = p_.fy.data();
-  double* tq = p_.tq.data();  // not written (kick_rotation<false, false>)
-  const double* im = p_.inv_m.data();
-  const double* iI = p_.inv_I.data();
-  kick(i0, i1, h, vx, vy, fx, fy, im);
-  if (rotation_) kick_rotation<false, false>(i0, i1, h, w, tq, iI);
+  kick(i0, i1, h, p_.view());
+  if (rotation_) kick_rotation<false, false>(i0, i1, h, p_.view());  // the torque is not written
 }
 
 /// Every sort_interval rebuilds, re-sorts the arrays by space before the rebuild (the list is
@@ -144,7 +126,7 @@ void NativeBackend::force_block(int t) {
     WallLoadSum sum{loads_};
     contacts_ = pair_forces<N, D, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {fx, fy, tq}, touching_[0],
                                             {nl_.history().data(), 0, INT32_MAX});
-    contacts_ += wall_forces<N, D, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, wall_candidates_.index().data(), 0,
+    contacts_ += wall_forces<N, D, T, Clamp, Record>(p_.view(), law_.pw, g_, wc_, dt, wall_candidates_.index().data(), 0,
                                                      wall_candidates_.index().size(), sum);
     return;
   }
@@ -179,7 +161,7 @@ void NativeBackend::force_block(int t) {
   log.clear();
   const std::size_t w0 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r0)) - cand);
   const std::size_t w1 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r1)) - cand);
-  contacts += wall_forces<N, D, T, Clamp, Record>(p_, law_.pw, g_, wc_, dt, cand, w0, w1, log);
+  contacts += wall_forces<N, D, T, Clamp, Record>(p_.view(), law_.pw, g_, wc_, dt, cand, w0, w1, log);
   sched_.contacts[ut] = contacts;
 #endif
 }

@@ -112,7 +112,7 @@ void WallForcesOfCandidates(benchmark::State& state) {
   const PairLaw pw{10580, 1.667e-2, 10580, 1.0, 0};
   for (auto _ : state) {
     auto c = wall_forces<NormalModel::Linear, DampingModel::ConstantDashpot, TangentialModel::SpringCoulomb, false, true>(
-        p, pw, g, wc, 3.5e-6, cand.index().data(), 0, cand.index().size(), loads);
+        p.view(), pw, g, wc, 3.5e-6, cand.index().data(), 0, cand.index().size(), loads);
     benchmark::DoNotOptimize(c);
   }
   state.counters["candidates_per_particle"] = static_cast<double>(cand.index().size()) / static_cast<double>(n);
@@ -125,8 +125,7 @@ void KickDrift(benchmark::State& state) {
   ParticleArrays p = dense_bed(n);
   std::vector<double> xr = p.x, yr = p.y;
   for (auto _ : state) {
-    bool moved = kick_drift<true>(0, n, 1.75e-6, 3.5e-6, p.x.data(), p.y.data(), p.vx.data(), p.vy.data(), p.fx.data(),
-                                  p.fy.data(), p.inv_m.data(), p.m.data(), 9.81, xr.data(), yr.data(), 1e-8);
+    bool moved = kick_drift<true>(0, n, 1.75e-6, 3.5e-6, p.view(), 9.81, xr.data(), yr.data(), 1e-8);
     benchmark::DoNotOptimize(moved);
   }
   state.counters["ns_per_particle"] = per_particle(n);
