@@ -5,9 +5,9 @@
 // one thread would: first the pairs of earlier blocks' rows that reach into its block (computed
 // again, see earlier_rows_forces), then its own rows. So the forces, and everything after them,
 // have the same bits for any thread count and any split of the rows: no atomics, no per-thread
-// force buffers, nothing summed across threads. Instantiated once per (normal role, tangential
-// role, clamp, wall-load recording) combination; the choice is made once per step outside the
-// loops (see NativeBackend::pick_force_block).
+// force buffers, nothing summed across threads. Instantiated once per (normal, damping,
+// tangential sub-model, clamp, wall-load recording) combination; the choice is made once per step
+// outside the loops (with_kernels, src/contact/kernel_dispatch.h).
 
 #include <climits>
 #include <cstdint>
@@ -17,60 +17,19 @@
 #endif
 #include <vector>
 
-#include "backend/wall_loads.h"
-#include "native_backend/contact/contact_kernels.h"
+#include "contact/normal_force.h"
+#include "contact/tangential_kernels.h"
 #include "native_backend/neighbour_list.h"
 #include "native_backend/particle_arrays.h"
+#include "native_backend/walls.h"
 
 namespace shaker::native {
-
-/// Geometry of the container at the force evaluation (lab frame).
-struct WallGeometry {
-  bool floor = false, left = false, right = false;
-  double y_floor = 0;       ///< m
-  double v_wall = 0;        ///< vertical velocity of the container (m/s)
-  double width = 0;         ///< m; left wall at x = 0, right at x = width
-  double top = 0;           ///< lab y of the side walls' top (m)
-};
-
-/// Per-particle tangential spring elongation for each wall (empty when no history is kept) and the
-/// contact flags used to count onsets (bit w set = touching wall w).
-struct WallContacts {
-  std::vector<double> xi[3];
-  std::vector<std::uint8_t> touching;
-};
 
 /// Force and torque accumulators: the particle arrays' own.
 struct ForceBuffer {
   double* fx;
   double* fy;
   double* tq;
-};
-
-/// Wall loads summed as the contacts come (one thread: in candidate order).
-struct WallLoadSum {
-  WallLoads& loads;
-  void add(int wall, double fx, double fy, bool onset) {
-    WallLoad& l = loads.wall[wall];
-    l.fx += fx, l.fy += fy;
-    ++l.contacts;
-    l.onsets += onset;
-  }
-};
-
-/// One thread's wall contacts in candidate order, summed after the force pass in thread order:
-/// the same additions in the same order as one thread's WallLoadSum, whatever the split.
-struct WallLoadLog {
-  std::vector<std::uint8_t> wall, onset;
-  std::vector<double> fx, fy;
-  void clear() { wall.clear(), onset.clear(), fx.clear(), fy.clear(); }
-  void add(int w, double cfx, double cfy, bool on) {
-    wall.push_back(static_cast<std::uint8_t>(w)), onset.push_back(on), fx.push_back(cfx), fy.push_back(cfy);
-  }
-  void add_to(WallLoads& loads) const {
-    WallLoadSum sum{loads};
-    for (std::size_t e = 0; e < wall.size(); ++e) sum.add(wall[e], fx[e], fy[e], onset[e] != 0);
-  }
 };
 
 /// Where a block's pair pass keeps the spring elongations of its entries (the list's own array,
@@ -81,9 +40,6 @@ struct PairTarget {
   std::int32_t xi_base;
   std::int32_t own_end;
 };
-
-template <TangentialRole T>
-constexpr bool kKeepsHistory = T == TangentialRole::SpringCoulomb || T == TangentialRole::Mindlin;
 
 /// Scratch of one thread's pair pass: the list entries of its rows that touch this step, and the
 /// force, torques and new spring elongation of each.
@@ -164,17 +120,11 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
 /// others: no store that a later pair reads, so the compiler vectorises it (gathers; sqrt and
 /// division are correctly rounded in a vector lane as in a scalar). xi[hit[h]] is a pair's spring
 /// before the step; its new elongation goes to tp.xi.
-template <NormalRole N, TangentialRole T, bool Clamp>
-inline void touching_pair_forces(const ParticleArrays& p, const PairLaw& pp, double dt, const double* __restrict xi,
+template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp>
+inline void touching_pair_forces(ConstParticleView p, const PairLaw& pp, double dt, const double* __restrict xi,
                                  TouchingPairs& tp, std::size_t hits) {
-  constexpr bool kHistory = kKeepsHistory<T>;
-  constexpr bool kTorque = T != TangentialRole::None;
-  const double* __restrict x = p.x.data();
-  const double* __restrict y = p.y.data();
-  const double* __restrict vx = p.vx.data();
-  const double* __restrict vy = p.vy.data();
-  const double* __restrict w = p.w.data();
-  const double* __restrict r = p.r.data();
+  constexpr bool kHistory = kTangentialHistory<T>;
+  constexpr bool kTorque = kTangentialForce<T>;
   const std::int32_t* __restrict hit = tp.entry.data();
   const std::int32_t* __restrict hit_i = tp.i.data();
   const std::int32_t* __restrict hit_j = tp.j.data();
@@ -186,19 +136,19 @@ inline void touching_pair_forces(const ParticleArrays& p, const PairLaw& pp, dou
 #pragma omp simd
   for (std::size_t h = 0; h < hits; ++h) {
     const std::int32_t k = hit[h], i = hit_i[h], j = hit_j[h];
-    const double dx = x[i] - x[j], dy = y[i] - y[j], rs = r[i] + r[j];
+    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], rs = p.r[i] + p.r[j];
     const double dist = std::sqrt(dx * dx + dy * dy), inv = 1.0 / dist;
     const double nx = dx * inv, ny = dy * inv, delta = rs - dist;
-    const double dvx = vx[i] - vx[j], dvy = vy[i] - vy[j];
+    const double dvx = p.vx[i] - p.vx[j], dvy = p.vy[i] - p.vy[j];
     const double vn = dvx * nx + dvy * ny;
-    const double fn = normal_force<N, Clamp>(delta, vn, pp);
+    const double fn = normal_force<N, D, Clamp>(delta, -vn, pp);
     double ft = 0;
     if constexpr (kTorque) {
-      const double ut = -dvx * ny + dvy * nx - (w[i] * r[i] + w[j] * r[j]);
+      const double ut = -dvx * ny + dvy * nx - (p.w[i] * p.r[i] + p.w[j] * p.r[j]);
       double spring = kHistory ? xi[k] : 0.0;
-      ft = tangential_force<T>(ut, fn, delta, dt, spring, pp);
+      ft = TangentialKernel<T>::force(ut, fn, delta, dt, spring, pp);
       if constexpr (kHistory) xin[h] = spring;
-      ti[h] = r[i] * ft, tj[h] = r[j] * ft;
+      ti[h] = p.r[i] * ft, tj[h] = p.r[j] * ft;
     }
     cfx[h] = fn * nx - ft * ny, cfy[h] = fn * ny + ft * nx;
   }
@@ -250,11 +200,11 @@ inline void accumulate_pairs(const TouchingPairs& tp, std::size_t hits, std::int
 /// touching pair, independent of the others (vectorised). (3) The accumulation, in the order of a
 /// loop over rows: the same additions in the same order as one fused loop, so the split changes
 /// no bit.
-template <NormalRole N, TangentialRole T, bool Clamp, bool kBounded = false>
+template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool kBounded = false>
 long pair_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw& pp, double dt, std::size_t i0,
                  std::size_t i1, ForceBuffer out, TouchingPairs& touching_pairs, PairTarget target) {
-  constexpr bool kHistory = kKeepsHistory<T>;
-  constexpr bool kTorque = T != TangentialRole::None;
+  constexpr bool kHistory = kTangentialHistory<T>;
+  constexpr bool kTorque = kTangentialForce<T>;
   const std::int32_t k0 = nl.row_start()[i0], k1 = nl.row_start()[i1];
   double* __restrict xi = kHistory ? target.xi + (k0 - target.xi_base) : nullptr;  // entry k0 at xi[0]
   touching_pairs.reserve(static_cast<std::size_t>(k1 - k0) + 8);  // the row sentinel; 8 lanes of a vector store
@@ -263,7 +213,7 @@ long pair_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw
                                  nl.partner().data(), xi, k0, k1, touching_pairs.entry.data(), touching_pairs.i.data(),
                                  touching_pairs.j.data());
   touching_pairs.i[hits] = -1;  // no row: the last touching pair ends its row
-  touching_pair_forces<N, T, Clamp>(p, pp, dt, xi, touching_pairs, hits);
+  touching_pair_forces<N, D, T, Clamp>(p.view(), pp, dt, xi, touching_pairs, hits);
   accumulate_pairs<kHistory, kTorque, kBounded>(touching_pairs, hits, target.own_end, xi, out.fx, out.fy, out.tq);
   return static_cast<long>(hits);
 }
@@ -273,11 +223,11 @@ long pair_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw
 /// bits), subtracted from the partners in row order. Run before the block's own rows, this gives
 /// each particle its contributions in the order one thread adds them. Reads only the rows with a
 /// partner in [r0, r1) and those partners, and writes no spring (the rows' own thread does).
-template <NormalRole N, TangentialRole T, bool Clamp>
+template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp>
 void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw& pp, double dt, std::size_t l0,
                          std::size_t r0, std::size_t r1, ForceBuffer out, TouchingPairs& tp) {
-  constexpr bool kHistory = kKeepsHistory<T>;
-  constexpr bool kTorque = T != TangentialRole::None;
+  constexpr bool kHistory = kTangentialHistory<T>;
+  constexpr bool kTorque = kTangentialForce<T>;
   const std::int32_t* start = nl.row_start().data();
   const std::int32_t* partner = nl.partner().data();
   const double* x = p.x.data();
@@ -301,7 +251,7 @@ void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const
   // The springs before the step, read from the list (absolute entries): their rows' thread writes
   // its new ones elsewhere until the force pass ends (see NativeBackend::force_block).
   const double* xi = kHistory ? nl.history().data() : nullptr;
-  touching_pair_forces<N, T, Clamp>(p, pp, dt, xi, tp, hits);
+  touching_pair_forces<N, D, T, Clamp>(p.view(), pp, dt, xi, tp, hits);
   for (std::size_t h = 0; h < hits; ++h) {
     const auto j = static_cast<std::size_t>(tp.j[h]);
     out.fx[j] -= tp.fx[h], out.fy[j] -= tp.fy[h];
@@ -313,51 +263,45 @@ void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const
 /// arrays' forces. The wall's velocity enters the relative velocity (side-wall friction is what
 /// drives the convection). Returns the number of particle-wall contacts; `loads` (a WallLoadSum
 /// or WallLoadLog) gets each contact in candidate order when Record.
-template <NormalRole N, TangentialRole T, bool Clamp, bool Record, class Loads>
-long wall_forces(ParticleArrays& p, const PairLaw& pw, const WallGeometry& g, WallContacts& wc, double dt,
+template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool Record, class Loads>
+long wall_forces(ParticleView p, const PairLaw& pw, const WallGeometry& g, WallContacts& wc, double dt,
                  const std::int32_t* idx, std::size_t c0, std::size_t c1, Loads& loads) {
-  constexpr bool kHistory = kKeepsHistory<T>;
-  constexpr bool kTorque = T != TangentialRole::None;
-  const double* __restrict x = p.x.data();
-  const double* __restrict y = p.y.data();
-  const double* __restrict vx = p.vx.data();
-  const double* __restrict vy = p.vy.data();
-  const double* __restrict w = p.w.data();
-  const double* __restrict r = p.r.data();
+  constexpr bool kHistory = kTangentialHistory<T>;
+  constexpr bool kTorque = kTangentialForce<T>;
   long touching = 0;
   for (std::size_t c = c0; c < c1; ++c) {
     const std::size_t i = static_cast<std::size_t>(idx[c]);
     std::uint8_t now = 0;
-    const bool near_floor = g.floor && y[i] - r[i] < g.y_floor;
-    const bool below_top = y[i] <= g.top;
-    const bool near_left = g.left && below_top && x[i] < r[i];
-    const bool near_right = g.right && below_top && x[i] > g.width - r[i];
+    const bool near_floor = g.floor && p.y[i] - p.r[i] < g.y_floor;
+    const bool below_top = p.y[i] <= g.top;
+    const bool near_left = g.left && below_top && p.x[i] < p.r[i];
+    const bool near_right = g.right && below_top && p.x[i] > g.width - p.r[i];
     if (near_floor | near_left | near_right) {
       for (int wall = 0; wall < 3; ++wall) {
         double nx, ny, delta;
         if (wall == 0) {
           if (!near_floor) continue;
-          nx = 0, ny = 1, delta = r[i] - (y[i] - g.y_floor);
+          nx = 0, ny = 1, delta = p.r[i] - (p.y[i] - g.y_floor);
         } else if (wall == 1) {
           if (!near_left) continue;
-          nx = 1, ny = 0, delta = r[i] - x[i];
+          nx = 1, ny = 0, delta = p.r[i] - p.x[i];
         } else {
           if (!near_right) continue;
-          nx = -1, ny = 0, delta = r[i] - (g.width - x[i]);
+          nx = -1, ny = 0, delta = p.r[i] - (g.width - p.x[i]);
         }
         now |= static_cast<std::uint8_t>(1u << wall);
-        const double dvx = vx[i], dvy = vy[i] - g.v_wall;
+        const double dvx = p.vx[i], dvy = p.vy[i] - g.v_wall;
         const double vn = dvx * nx + dvy * ny;
-        const double fn = normal_force<N, Clamp>(delta, vn, pw);
+        const double fn = normal_force<N, D, Clamp>(delta, -vn, pw);
         double ft = 0;
         if constexpr (kTorque) {
-          const double ut = -dvx * ny + dvy * nx - w[i] * r[i];
+          const double ut = -dvx * ny + dvy * nx - p.w[i] * p.r[i];
           double unused = 0;
-          ft = tangential_force<T>(ut, fn, delta, dt, kHistory ? wc.xi[wall][i] : unused, pw);
+          ft = TangentialKernel<T>::force(ut, fn, delta, dt, kHistory ? wc.xi[wall][i] : unused, pw);
         }
         const double cfx = fn * nx - ft * ny, cfy = fn * ny + ft * nx;
         p.fx[i] += cfx, p.fy[i] += cfy;
-        if constexpr (kTorque) p.tq[i] -= r[i] * ft;
+        if constexpr (kTorque) p.tq[i] -= p.r[i] * ft;
         if constexpr (Record) loads.add(wall, cfx, cfy, !(wc.touching[i] & (1u << wall)));
       }
     }
