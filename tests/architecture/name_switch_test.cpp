@@ -13,6 +13,7 @@
 
 #include "backends/backend_table.h"
 #include "contact/contact_model.h"
+#include "contact/contact_model_table.h"
 #include "scene/scene_json.h"
 
 namespace {
@@ -23,6 +24,9 @@ std::vector<std::string> table_names() {
   std::vector<std::string> names;
   for (const auto& b : shaker::backend_table()) names.push_back(b.name);
   for (const auto& m : shaker::contact_model_names()) names.push_back(m);
+  // The sub-models of the registry too ("none" is too common a word to mean the tangential row).
+  for (const auto& m : shaker::kSubModels)
+    if (m.name != "none") names.emplace_back(m.name);
   return names;
 }
 
@@ -54,8 +58,9 @@ std::vector<std::string> compares_in(const fs::path& root, const std::set<std::s
   return hits;
 }
 
-/// The one place that names the paper's reference configuration compares with it.
-const std::set<std::string> kTables = {"src/scene/reference_configuration.h"};
+/// The tables themselves: the reference configuration and the contact-model registry.
+const std::set<std::string> kTables = {"src/scene/reference_configuration.h", "src/contact/contact_model_table.h",
+                                       "src/contact/contact_model_table.cpp"};
 
 TEST(NameSwitches, NoBackendOrModelNameIsComparedOutsideItsTable) {
   for (const auto& h : compares_in(SHAKER_SOURCE_DIR, kTables)) ADD_FAILURE() << h;
