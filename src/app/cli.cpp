@@ -47,6 +47,7 @@ int cli_main(int argc, char** argv) {
   val_cmd->add_option("spec", val.spec, "Spec file")->required();
   val_cmd->add_option("--set", val.sets, "Override a spec field: json.path=value (repeatable)");
   val_cmd->add_option("--backend", val.backend, "Resolve for this backend only")->check(CLI::IsMember(backend_names));
+  val_cmd->add_flag("--allow-unstable", val.allow_unstable, "Accept a time step above the stable bound, as run --allow-unstable does");
 
   BenchArgs bench;
   auto* bench_cmd = app.add_subcommand("bench", "Time the shaking bed: ns per particle-step (one configuration, or several in alternating rounds)");

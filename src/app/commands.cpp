@@ -128,15 +128,22 @@ int command_validate(const ValidateArgs& a) {
   nlohmann::json out;
   nlohmann::json list = nlohmann::json::array();
   for (const auto& p : points) {
-    Scene s = prepare_scene(p, sweep, false);
+    Scene s = prepare_scene(p, sweep, a.allow_unstable);
     nlohmann::json r;
     r["id"] = p.id;
     r["values"] = p.values;
     r["scene"] = scene_to_json(s);
     for (const auto& b : backend_table()) {
       if (!a.backend.empty() && b.name != a.backend) continue;
-      r["backends"][b.name] = b.describe(s);
-      r["backends"][b.name]["ignored_fields"] = b.ignored_fields(s);
+      // The point's own backend must accept the scene (prepare_scene checked it); another backend
+      // that would refuse it is a note, not an error: the spec does not run there.
+      try {
+        r["backends"][b.name] = b.describe(s);
+        r["backends"][b.name]["ignored_fields"] = b.ignored_fields(s);
+      } catch (const SpecError& e) {
+        if (b.name == s.backend) throw;
+        r["backends"][b.name] = {{"runs_here", false}, {"would_refuse", e.what()}};
+      }
     }
     list.push_back(r);
   }

@@ -21,6 +21,7 @@ struct RunArgs {
 struct ValidateArgs {
   std::string spec, backend;
   std::vector<std::string> sets;
+  bool allow_unstable = false;
 };
 struct BenchArgs {
   std::string spec, backend;  ///< backend empty: each point's own (the spec's)

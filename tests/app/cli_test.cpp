@@ -3,6 +3,7 @@
 // exit codes and help are as documented.
 
 #include <filesystem>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -132,6 +133,40 @@ TEST(Cli, SetOverridesAFieldAndSweepDryRunListsPoints) {
                             "' --set vibration.gamma=1.0 --backend native");
   ASSERT_EQ(v.exit_code, 0) << v.output;
   EXPECT_NEAR(json::parse(v.output)["scene"]["vibration"]["gamma"].get<double>(), 1.0, 1e-9);
+}
+
+TEST(Cli, EveryCommittedExperimentValidates) {
+  // validate checks the backends a spec runs on; another backend that would refuse a point (Box2D
+  // at 5 Hz and 2000 steps per cycle in the amplitude sweep) is a note, not a failure.
+  // An experiment the suite runs past the step guard (allow_unstable) is validated the same way.
+  std::set<std::string> unstable;
+  const json suite = test::read_json(test::source_dir() / "experiments/suite.json");
+  for (const auto& x : suite["experiments"])
+    if (x.value("allow_unstable", false)) unstable.insert(x["name"].get<std::string>() + ".json");
+  int checked = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::source_dir() / "experiments")) {
+    const std::string name = e.path().filename().string();
+    if (e.path().extension() != ".json" || name == "suite.json" || name == "stability.json") continue;
+    auto r = test::run_shaker("validate '" + e.path().string() + "'" + (unstable.count(name) ? " --allow-unstable" : ""));
+    EXPECT_EQ(r.exit_code, 0) << name << ": " << r.output.substr(0, 2000);
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+}
+
+TEST(Cli, ValidateNotesABackendThatWouldRefuseAPointItDoesNotRunOn) {
+  test::TempDir dir;
+  json spec = test::read_json(test::source_dir() / "experiments/baseline.json");
+  spec["vibration"] = {{"frequency", 5}, {"gamma", 2.0}};  // Box2D's 2000 steps per cycle: too coarse here
+  test::write_json(dir / "s.json", spec);
+  auto r = test::run_shaker("validate '" + (dir / "s.json").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const json v = json::parse(r.output);
+  ASSERT_TRUE(v["backends"]["box2d"].contains("would_refuse")) << v["backends"]["box2d"].dump();
+  EXPECT_EQ(v["backends"]["box2d"]["runs_here"], false);
+  spec["backend"] = "box2d";
+  test::write_json(dir / "s.json", spec);
+  EXPECT_EQ(test::run_shaker("validate '" + (dir / "s.json").string() + "'").exit_code, 2);
 }
 
 }  // namespace
