@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "scene/strict_json.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -50,7 +51,7 @@ std::optional<double> JsonObject::number(const std::string& key, Range r) {
   if (!j_->contains(key)) return std::nullopt;
   const json& v = (*j_)[key];
   if (!v.is_number())
-    throw SpecError(path_of(key), "expected a number, got " + json_type_name(v) + " " + v.dump());
+    throw SpecError(path_of(key), "expected a number, got " + json_type_name(v) + " " + quoted_excerpt(v.dump()));
   double x = v.get<double>();
   if (!r.contains(x))
     throw SpecError(path_of(key), "must be " + r.text() + ", got " + num(x));
@@ -66,7 +67,7 @@ std::optional<long long> JsonObject::integer(const std::string& key, Range r) {
   if (!j_->contains(key)) return std::nullopt;
   const json& v = (*j_)[key];
   if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()))
-    throw SpecError(path_of(key), "expected an integer, got " + json_type_name(v) + " " + v.dump());
+    throw SpecError(path_of(key), "expected an integer, got " + json_type_name(v) + " " + quoted_excerpt(v.dump()));
   double x = v.get<double>();
   if (!r.contains(x))
     throw SpecError(path_of(key), "must be " + r.text() + ", got " + num(x));
@@ -82,7 +83,7 @@ bool JsonObject::boolean(const std::string& key, bool def) {
   if (!j_->contains(key)) return def;
   const json& v = (*j_)[key];
   if (!v.is_boolean())
-    throw SpecError(path_of(key), "expected true or false, got " + json_type_name(v) + " " + v.dump());
+    throw SpecError(path_of(key), "expected true or false, got " + json_type_name(v) + " " + quoted_excerpt(v.dump()));
   return v.get<bool>();
 }
 
@@ -97,11 +98,11 @@ std::optional<std::string> JsonObject::string(const std::string& key, const std:
   if (!j_->contains(key)) return std::nullopt;
   const json& v = (*j_)[key];
   if (!v.is_string())
-    throw SpecError(path_of(key), "expected a string, got " + json_type_name(v) + " " + v.dump());
+    throw SpecError(path_of(key), "expected a string, got " + json_type_name(v) + " " + quoted_excerpt(v.dump()));
   std::string s = v.get<std::string>();
   if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
-    std::string hint = did_you_mean(s, allowed);
-    throw SpecError(path_of(key), "unknown value \"" + s + "\"" +
+    std::string hint = s.size() > 60 ? "" : did_you_mean(s, allowed);
+    throw SpecError(path_of(key), "unknown value \"" + quoted_excerpt(s) + "\"" +
                                       (hint.empty() ? "" : "; did you mean \"" + hint + "\"?") +
                                       " (allowed: " + join(allowed) + ")");
   }
@@ -140,8 +141,9 @@ void JsonObject::finish() const {
   std::vector<std::string> known(known_.begin(), known_.end());
   for (auto it = j_->begin(); it != j_->end(); ++it) {
     if (known_.count(it.key())) continue;
-    std::string hint = did_you_mean(it.key(), known);
-    throw SpecError(path_of(it.key()), "unknown key" + (hint.empty() ? "" : "; did you mean \"" + hint + "\"?") +
+    // A long key is quoted cut short and gets no did-you-mean (it is no typo of a known key).
+    std::string hint = it.key().size() > 60 ? "" : did_you_mean(it.key(), known);
+    throw SpecError(path_of(quoted_excerpt(it.key())), "unknown key" + (hint.empty() ? "" : "; did you mean \"" + hint + "\"?") +
                                            " (allowed here: " + join(known) + ")");
   }
 }

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "contact/contact_model.h"
 #include "scene/json_object.h"
+#include "scene/strict_json.h"
+#include "scene/time_step_limits.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -19,15 +22,17 @@ const std::vector<std::string>& backend_block_names() {
 }
 
 json load_json_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw SpecError(path, "is a directory, not a spec file");
   std::ifstream in(path);
   if (!in) throw SpecError(path, "cannot open the spec file");
   std::stringstream ss;
   ss << in.rdbuf();
+  const std::string text = ss.str();
   try {
-    return json::parse(ss.str());
+    return parse_strict_json(text, path);
   } catch (const json::parse_error& e) {
     // nlohmann reports the byte offset; translate it to line:column for humans.
-    std::string text = ss.str();
     std::size_t pos = std::min<std::size_t>(e.byte, text.size());
     int line = 1, col = 1;
     for (std::size_t i = 0; i + 1 < pos; ++i) {
@@ -41,11 +46,14 @@ json load_json_file(const std::string& path) {
 void apply_override(json& spec, const std::string& assignment) {
   auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
-    throw SpecError("--set", "expected json.path=value, got \"" + assignment + "\"");
+    throw SpecError("--set", "expected json.path=value, got \"" + quoted_excerpt(assignment) + "\"");
+  if (std::size_t bad = invalid_utf8_at(assignment); bad != std::string::npos)
+    throw SpecError("--set " + quoted_excerpt(assignment.substr(0, eq)),
+                    "not valid UTF-8 (byte " + std::to_string(bad) + " of \"json.path=value\")");
   std::string path = assignment.substr(0, eq), value = assignment.substr(eq + 1);
   json v;
   try {
-    v = json::parse(value);
+    v = parse_strict_json(value, "--set " + quoted_excerpt(path));
   } catch (const json::parse_error&) {
     v = value;  // a bare word is a string
   }
@@ -54,6 +62,9 @@ void apply_override(json& spec, const std::string& assignment) {
   std::string part;
   std::vector<std::string> parts;
   while (std::getline(ps, part, '.')) parts.push_back(part);
+  if (parts.size() > static_cast<std::size_t>(kMaxJsonDepth))
+    throw SpecError("--set " + quoted_excerpt(path), "a path of more than " + std::to_string(kMaxJsonDepth) +
+                                                         " keys (the nesting limit of a spec)");
   // Keys that say the same thing in other units: setting one replaces the others, so that a sweep
   // over gamma works on a spec written with amplitude_over_d.
   static const std::vector<std::vector<std::string>> synonyms = {
@@ -94,6 +105,14 @@ std::vector<std::string> json_leaves(const json& j) {
 namespace {
 
 const Range kPos = Range::positive();
+/// Most particles a scene may have (/particles/count), and so most particle diameters across its container.
+constexpr double kMaxParticles = 1e7;
+
+std::string text_of(double v) {
+  std::ostringstream t;
+  t << v;
+  return t.str();
+}
 const Range kNonNeg = Range::non_negative();
 
 void parse_particles(JsonObject o, Scene& s) {
@@ -120,7 +139,7 @@ void parse_particles(JsonObject o, Scene& s) {
   }
   std::string which = o.one_of({"count", "bed_depth_over_d", "list"});
   if (which.empty()) throw SpecError(o.path_of("count"), "give one of count, bed_depth_over_d or list");
-  auto count = o.integer("count", Range::closed(1, 1e7));
+  auto count = o.integer("count", Range::closed(1, kMaxParticles));
   auto depth = o.number("bed_depth_over_d", Range::open_closed(0, 1e5));
   const json* list = o.raw("list");
   if (count) p.count = static_cast<int>(*count);
@@ -158,6 +177,12 @@ void parse_container(JsonObject o, Scene& s, double d) {
   if (w.empty()) throw SpecError(o.path_of("width"), "give width (m) or width_over_d");
   if (auto v = o.number("width", kPos)) c.width = *v;
   if (auto v = o.number("width_over_d", kPos)) c.width = *v * d;
+  // A container wider than kMaxParticles diameters holds more particle columns than a scene may
+  // have particles (and its column count would not fit an int).
+  if (c.width / d > kMaxParticles)
+    throw SpecError(o.path_of(w), "the container is " + text_of(c.width / d) + " particle diameters wide; at most " +
+                                      text_of(kMaxParticles) + " (the limit of /particles/count): width_over_d must be in (0, " +
+                                      text_of(kMaxParticles) + "]");
   o.one_of({"wall_height", "wall_height_over_d"});
   c.wall_height = 100 * d;
   if (auto v = o.number("wall_height", kPos)) c.wall_height = *v;
@@ -341,13 +366,17 @@ Scene parse_scene(const json& spec) {
   if (depth_over_d > 0) {
     if (!s.container.present) throw SpecError("/particles/bed_depth_over_d", "needs a container");
     // The paper's Table 1 ties N = 1000 to W/d = 50 and H/d = 20: N = (H/d)(W/d).
-    s.particles.count = static_cast<int>(std::lround(depth_over_d * s.container.width / d));
-    if (s.particles.count < 1) throw SpecError("/particles/bed_depth_over_d", "gives no particles");
+    const double count = std::round(depth_over_d * s.container.width / d);
+    if (count < 1) throw SpecError("/particles/bed_depth_over_d", "gives no particles");
+    if (count > kMaxParticles)
+      throw SpecError("/particles/bed_depth_over_d", "gives " + text_of(count) + " particles with the container's width (at most " +
+                                                         text_of(kMaxParticles) + ", the limit of /particles/count)");
+    s.particles.count = static_cast<int>(count);
   }
   if (s.container.present && s.particles.list.empty()) {
     // Generated packing: particles on a loose square lattice of pitch 1.05 d_max must fit below
     // the wall top (they fall and settle from there).
-    int cols = static_cast<int>(std::floor(s.container.width / (1.05 * s.particles.d_max)));
+    const double cols = std::floor(s.container.width / (1.05 * s.particles.d_max));
     if (cols < 1) throw SpecError("/container/width", "too narrow for one particle column");
     if (!s.container.floor)
       throw SpecError("/container/walls", "a generated packing needs a floor (give an explicit particle list)");
@@ -369,6 +398,7 @@ Scene parse_scene(const json& spec) {
       if (s.container.floor && p.y - p.d / 2 < 0) throw SpecError(path + "/y", "particle below the floor (y must be >= d/2)");
     }
   }
+  check_time_step_limits(s);
   return s;
 }
 

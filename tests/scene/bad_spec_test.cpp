@@ -63,6 +63,10 @@ std::vector<BadSpec> bad_specs() {
       {"UnknownNativeKey", [](json& j) { j["native"] = {{"skin", 0.1}}; }, "/native/skin"},
       {"Box2DStepsTooFew", [](json& j) { j["box2d"] = {{"steps_per_cycle", 2}}; }, "/box2d/steps_per_cycle"},
       {"ParticleListOutsideContainer", [](json& j) { j["particles"] = {{"list", {{{"x", -1.0}, {"y", 0.01}, {"d", 1e-3}}}}}; }, "/particles/list/0/x"},
+      {"DtGivingTooManyStepsPerCycle", [](json& j) { j["time_step"]["dt"] = 1e-300; }, "/time_step/dt"},
+      {"OverdampedPairWithFractionOfContactTime", [](json& j) { j["time_step"] = {{"fraction_of_contact_time", 0.1}}; j["materials"]["particle_particle"]["nu_n"] = 5; }, "/materials/particle_particle/nu_n"},
+      {"ContainerWiderThanTheParticleLimit", [](json& j) { j["container"]["width_over_d"] = 3e9; }, "/container/width_over_d"},
+      {"BedDepthGivingTooManyParticles", [](json& j) { j["particles"].erase("count"); j["particles"]["bed_depth_over_d"] = 1e5; j["container"]["width_over_d"] = 1e6; }, "/particles/bed_depth_over_d"},
       {"StaticSceneWithoutDurationOrSettle", [](json& j) { j.erase("vibration"); j["run"] = {{"settle", false}}; }, "/run/duration"},
   };
 }
@@ -111,6 +115,37 @@ TEST(SceneSpecMessages, UnstableTimeStepGivesBothNumbers) {
   auto r = test::run_shaker("run '" + (dir / "spec.json").string() + "' --out '" + (dir / "o").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("dt = 2e-05 s exceeds the stable bound 1.01528e-05 s"), std::string::npos) << r.output;
+}
+
+TEST(SceneSpecMessages, TinyDtNamesTheStepsPerCycleLimitAndTheSmallestDt) {
+  auto r = test::run_shaker("validate '" + (test::source_dir() / "experiments/baseline.json").string() +
+                            "' --set time_step.dt=1e-300");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("shaker: error: /time_step/dt: gives 5e+298 steps per cycle (dt = 1e-300 s); at most 1e+09, so dt "
+                          "must be >= 5e-11 s"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(SceneSpecMessages, OverdampedPairNamesTheDashpotAndTheCriticalDamping) {
+  test::TempDir dir;
+  auto r = test::run_shaker("run '" + (test::source_dir() / "experiments/baseline.json").string() +
+                            "' --set time_step.fraction_of_contact_time=0.1 --set materials.particle_particle.nu_n=5 --out '" +
+                            (dir / "o").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("shaker: error: /materials/particle_particle/nu_n: must be < 0.1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("critical damping"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o"));
+}
+
+TEST(SceneSpecMessages, AbsurdlyWideContainerNamesTheWidthLimit) {
+  auto r = test::run_shaker("validate '" + (test::source_dir() / "experiments/baseline.json").string() +
+                            "' --set container.width_over_d=3e9");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("/container/width_over_d: the container is 3e+09 particle diameters wide; at most 1e+07"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("too narrow"), std::string::npos) << r.output;
 }
 
 TEST(SceneSpecMessages, MalformedJsonGivesLineAndColumn) {
