@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "run/point_id.h"
 #include "scene/reference_configuration.h"
 #include "scene/scene_json.h"
 #include "util/spec_error.h"
@@ -18,15 +19,29 @@ bool is_sweep(const json& spec) {
 
 namespace {
 
+/// Most values of one axis, and most points of a sweep (the product of its axes).
+constexpr std::size_t kMaxAxisValues = 10000;
+constexpr std::size_t kMaxSweepPoints = 100000;
+
 struct Axis {
   std::string key;   ///< dotted spec path ("" for backend/contact model/seed axes)
   std::string short_name;
+  std::string pointer;  ///< where the spec gives the axis ("/sweep/gamma", "/seeds")
   std::vector<json> values;
 };
+
+std::string number_text(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
 
 std::vector<json> axis_values(const json& v, const std::string& path) {
   if (v.is_array()) {
     if (v.empty()) throw SpecError(path, "an axis needs at least one value");
+    if (v.size() > kMaxAxisValues)
+      throw SpecError(path, "lists " + std::to_string(v.size()) + " values; at most " + std::to_string(kMaxAxisValues) +
+                                " values an axis");
     return std::vector<json>(v.begin(), v.end());
   }
   if (v.is_object()) {
@@ -38,8 +53,13 @@ std::vector<json> axis_values(const json& v, const std::string& path) {
     double a = v["from"], b = v["to"], s = v["step"];
     if (!(s > 0) || b < a) throw SpecError(path + "/step", "must be > 0 with to >= from");
     std::vector<json> out;
-    long n = static_cast<long>(std::floor((b - a) / s + 1e-9));
-    if (n > 10000) throw SpecError(path, "more than 10000 values");
+    // The count in floating point first: (to - from) / step may be far beyond a long, or infinite.
+    const double count = std::floor((b - a) / s + 1e-9) + 1;
+    if (!(count <= static_cast<double>(kMaxAxisValues)))
+      throw SpecError(path, "gives " + number_text(count) + " values (from " + number_text(a) + " to " + number_text(b) +
+                                " in steps of " + number_text(s) + "); at most " + std::to_string(kMaxAxisValues) +
+                                " values an axis");
+    const long n = static_cast<long>(count) - 1;
     for (long i = 0; i <= n; ++i) out.push_back(a + static_cast<double>(i) * s);
     return out;
   }
@@ -70,6 +90,7 @@ std::vector<SweepPoint> expand_sweep(const json& spec, const std::string& backen
       if (a.key.rfind("cases", 0) == 0) {
         // Zipped axis: each case is an object of dotted path -> value, applied together.
         a.short_name = "case";
+        a.pointer = "/sweep/" + it.key();
         a.values = axis_values(it.value(), "/sweep/cases");
         for (std::size_t k = 0; k < a.values.size(); ++k)
           if (!a.values[k].is_object() || a.values[k].empty())
@@ -78,7 +99,8 @@ std::vector<SweepPoint> expand_sweep(const json& spec, const std::string& backen
         continue;
       }
       a.short_name = a.key.substr(a.key.rfind('.') + 1);
-      a.values = axis_values(it.value(), "/sweep/" + it.key());
+      a.pointer = "/sweep/" + it.key();
+      a.values = axis_values(it.value(), a.pointer);
       axes.push_back(a);
     }
     base.erase("sweep");
@@ -88,7 +110,8 @@ std::vector<SweepPoint> expand_sweep(const json& spec, const std::string& backen
     Axis a;
     a.key = field;
     a.short_name = field;
-    a.values = axis_values(spec[key], std::string("/") + key);
+    a.pointer = std::string("/") + key;
+    a.values = axis_values(spec[key], a.pointer);
     axes.push_back(a);
     base.erase(key);
   };
@@ -98,8 +121,12 @@ std::vector<SweepPoint> expand_sweep(const json& spec, const std::string& backen
 
   std::vector<SweepPoint> points;
   std::size_t total = 1;
-  for (const auto& a : axes) total *= a.values.size();
-  if (total > 100000) throw SpecError("/sweep", "more than 100000 points");
+  for (const auto& a : axes) {
+    total *= a.values.size();  // each factor <= kMaxAxisValues: stops before the product could wrap
+    if (total > kMaxSweepPoints)
+      throw SpecError(a.pointer, "the sweep's axes up to this one give " + std::to_string(total) + " points; at most " +
+                          std::to_string(kMaxSweepPoints) + " points a sweep");
+  }
   for (std::size_t idx = 0; idx < total; ++idx) {
     SweepPoint p;
     p.spec = base;
@@ -134,7 +161,7 @@ std::vector<SweepPoint> expand_sweep(const json& spec, const std::string& backen
          << value_text(v);
     }
     p.index = static_cast<int>(idx);
-    p.id = id.str();
+    p.id = safe_point_id(id.str());
     points.push_back(std::move(p));
   }
   if (!backend_filter.empty()) {

@@ -2,7 +2,9 @@
 // --backend switch, which selects on a multi-backend sweep and overrides on a single-backend one.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
+#include <string>
 
 #include "run/sweep.h"
 #include "support/test_support.h"
@@ -101,6 +103,83 @@ TEST(Sweep, EmptyAxisAndBadRangeNameTheField) {
   EXPECT_NE(std::string(e->what()).find("amplitude_over_d"), std::string::npos) << e->what();
   s["sweep"] = {{"vibration.amplitude_over_d", {{"from", 1}, {"to", 0}, {"step", 0.5}}}};
   EXPECT_THROW(expand_sweep(s, ""), SpecError);
+}
+
+
+TEST(Sweep, RangeWithATinyStepNamesTheAxisAndTheValueLimit) {
+  json s = base();
+  s["sweep"] = {{"vibration.gamma", {{"from", 1}, {"to", 2}, {"step", 1e-300}}}};
+  const auto e = test::spec_error_of([&] { expand_sweep(s, ""); });
+  ASSERT_TRUE(e) << "a range of 1e300 values accepted";
+  EXPECT_EQ(e->path(), "/sweep/vibration.gamma");
+  EXPECT_NE(std::string(e->what()).find("at most 10000 values an axis"), std::string::npos) << e->what();
+}
+
+TEST(Sweep, RangeOverTheWholeDoubleLineNamesTheAxis) {
+  json s = base();
+  s["sweep"] = {{"vibration.gamma", {{"from", -1e308}, {"to", 1e308}, {"step", 1}}}};
+  const auto e = test::spec_error_of([&] { expand_sweep(s, ""); });
+  ASSERT_TRUE(e) << "an infinite range accepted";
+  EXPECT_EQ(e->path(), "/sweep/vibration.gamma");
+  EXPECT_NE(std::string(e->what()).find("gives inf values"), std::string::npos) << e->what();
+}
+
+TEST(Sweep, TooManyPointsNameTheAxisThatCrossesTheLimit) {
+  json s = base();
+  s["sweep"] = {{"vibration.gamma", {{"from", 0}, {"to", 999}, {"step", 1}}}};
+  s["seeds"] = json::array();
+  for (int i = 0; i < 101; ++i) s["seeds"].push_back(i);
+  const auto e = test::spec_error_of([&] { expand_sweep(s, ""); });
+  ASSERT_TRUE(e) << "101000 points accepted";
+  EXPECT_EQ(e->path(), "/seeds");
+  EXPECT_NE(std::string(e->what()).find("at most 100000 points"), std::string::npos) << e->what();
+}
+
+TEST(Sweep, SweptStringWithAPathIsOneSafeDirectoryName) {
+  json s = base();
+  s["sweep"] = {{"description", {"../../escape", "a/b", "a_b"}}};
+  auto p = expand_sweep(s, "");
+  ASSERT_EQ(p.size(), 3u);
+  std::set<std::string> ids;
+  for (const auto& q : p) {
+    EXPECT_EQ(q.id.find('/'), std::string::npos) << q.id;
+    EXPECT_EQ(q.id.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._=,+-"), std::string::npos)
+        << q.id;
+    ids.insert(q.id);
+  }
+  EXPECT_EQ(ids.size(), 3u) << "a/b and a_b share a directory";
+  EXPECT_EQ(p[2].id, "002_description=a_b");  // an id of allowed characters is kept as it is
+  EXPECT_EQ(p[0].spec["description"], "../../escape");  // the value itself is unchanged
+}
+
+TEST(Sweep, LongSweptStringGivesABoundedDistinctId) {
+  json s = base();
+  s["sweep"] = {{"description", {std::string(300, 'x'), std::string(299, 'x') + "y"}}};
+  auto p = expand_sweep(s, "");
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_LE(p[0].id.size(), 100u);
+  EXPECT_LE(p[1].id.size(), 100u);
+  EXPECT_NE(p[0].id, p[1].id);
+}
+
+TEST(Sweep, CommittedResultDirectoriesAreStillThePointIds) {
+  // Resuming and the report find a finished point by its directory: the ids of the committed
+  // experiments must not change.
+  namespace fs = std::filesystem;
+  const fs::path results = test::source_dir() / "results/experiments";
+  int checked = 0;
+  for (const auto& dir : fs::directory_iterator(results)) {
+    const fs::path spec_file = test::source_dir() / "experiments" / (dir.path().filename().string() + ".json");
+    if (!dir.is_directory() || !fs::exists(spec_file)) continue;
+    std::set<std::string> ids;
+    for (const auto& q : expand_sweep(test::read_json(spec_file), "")) ids.insert(q.id);
+    for (const auto& point : fs::directory_iterator(dir.path())) {
+      if (!point.is_directory()) continue;
+      EXPECT_TRUE(ids.count(point.path().filename().string())) << point.path();
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
 }
 
 }  // namespace
