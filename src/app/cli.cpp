@@ -31,7 +31,13 @@ int cli_main(int argc, char** argv) {
       ->check(CLI::IsMember(backend_names));
   auto* run_out = run_cmd->add_option("--out", run.out, "Output directory (a suite: default its tier's)")->capture_default_str();
   run_cmd->add_option("--set", run.sets, "Override a spec field: json.path=value (repeatable)");
-  run_cmd->add_option("--seed", run.seed, "Seed, overriding the spec's");
+  // Checked as text: converted to unsigned, "-1" would wrap to 18446744073709551615.
+  const CLI::Validator non_negative(
+      [](std::string& text) {
+        return text.find('-') == std::string::npos ? std::string() : "must be >= 0 (0 to 9.007e15), got " + text;
+      },
+      "SEED >= 0");
+  run_cmd->add_option("--seed", run.seed, "Seed, overriding the spec's (0 to 9.007e15)")->check(non_negative);
   run_cmd->add_option("--threads", run.threads, "Threads per run (native backend)")->check(CLI::Range(1, 256));
   run_cmd->add_option("--jobs", run.jobs, "Sweep points run in parallel (default: all cores)")->check(CLI::Range(1, 256));
   run_cmd->add_option("--shard", run.shard, "Run shard K/N of the sweep's points (K in 0..N-1)");

@@ -7,6 +7,8 @@
 #include <mutex>
 #include <thread>
 
+#include <unistd.h>
+
 #include "backends/backend_table.h"
 #include "app/cli.h"
 #include "app/run_summary.h"
@@ -14,6 +16,7 @@
 #include "run/suite.h"
 #include "run/sweep.h"
 #include "scene/scene_json.h"
+#include "scene/strict_json.h"
 #include "util/run_jobs.h"
 #include "util/spec_error.h"
 
@@ -38,6 +41,18 @@ Scene prepare_scene(const SweepPoint& p, bool multi, bool allow_unstable) {
     if (!multi) throw;
     throw SpecError("point " + p.id + " " + e.path(), std::string(e.what()).substr(e.path().size() + 2));
   }
+}
+
+/// --out must be a directory this process can write, before anything runs: a file there, or a
+/// directory it cannot create or write, would fail only once the first result is written.
+void check_out_dir(const std::filesystem::path& out) {
+  std::error_code ec;
+  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec))
+    throw SpecError("--out", "\"" + out.string() + "\" exists and is not a directory");
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw SpecError("--out", "cannot create the directory \"" + out.string() + "\": " + ec.message());
+  if (::access(out.c_str(), W_OK | X_OK) != 0)
+    throw SpecError("--out", "the directory \"" + out.string() + "\" is not writable");
 }
 
 bool finished(const std::filesystem::path& dir, const nlohmann::json& spec) {
@@ -67,9 +82,11 @@ int command_run(const RunArgs& a) {
   std::vector<SweepPoint> points = expand_sweep(spec, a.backend);
   if (points.empty()) throw SpecError("--backend", "no point of the sweep uses backend \"" + a.backend + "\"");
   if (!a.shard.empty()) {
-    int k = -1, n = 0;
-    if (std::sscanf(a.shard.c_str(), "%d/%d", &k, &n) != 2 || n < 1 || k < 0 || k >= n)
-      throw SpecError("--shard", "expected K/N with 0 <= K < N, got \"" + a.shard + "\"");
+    // The whole text must be K/N: sscanf alone would take "0/2x" and "1/2/3".
+    int k = -1, n = 0, used = 0;
+    if (std::sscanf(a.shard.c_str(), "%d/%d%n", &k, &n, &used) != 2 || used != static_cast<int>(a.shard.size()) ||
+        a.shard.find_first_not_of("0123456789/") != std::string::npos || n < 1 || k < 0 || k >= n)
+      throw SpecError("--shard", "expected K/N with 0 <= K < N, got \"" + quoted_excerpt(a.shard) + "\"");
     std::vector<SweepPoint> mine;
     for (auto& p : points)
       if (p.index % n == k) mine.push_back(p);
@@ -85,6 +102,7 @@ int command_run(const RunArgs& a) {
   }
 
   const std::filesystem::path out = a.out;
+  check_out_dir(out);
   std::atomic<int> worst{kExitOk};
   std::mutex print;
   int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());

@@ -3,6 +3,9 @@
 // exit codes and help are as documented.
 
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -132,6 +135,62 @@ TEST(Cli, SetOverridesAFieldAndSweepDryRunListsPoints) {
                             "' --set vibration.gamma=1.0 --backend native");
   ASSERT_EQ(v.exit_code, 0) << v.output;
   EXPECT_NEAR(json::parse(v.output)["scene"]["vibration"]["gamma"].get<double>(), 1.0, 1e-9);
+}
+
+
+TEST(Cli, OutThatIsAFileIsRefusedBeforeTheRun) {
+  test::TempDir dir;
+  test::write_json(dir / "spec.json", two_particles());
+  std::ofstream(dir / "file") << "x";
+  auto r = test::run_shaker("run '" + (dir / "spec.json").string() + "' --quiet --out '" + (dir / "file").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--out: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("is not a directory"), std::string::npos) << r.output;
+  auto below = test::run_shaker("run '" + (dir / "spec.json").string() + "' --quiet --out '" + (dir / "file" / "sub").string() + "'");
+  EXPECT_EQ(below.exit_code, 2) << below.output;
+  EXPECT_NE(below.output.find("--out: cannot create the directory"), std::string::npos) << below.output;
+  EXPECT_EQ(test::read_text(dir / "file"), "x");
+}
+
+TEST(Cli, ShardWithTrailingTextIsRefused) {
+  test::TempDir dir;
+  json spec = two_particles();
+  spec["seeds"] = {1, 2};
+  test::write_json(dir / "s.json", spec);
+  for (const char* shard : {"0/2x", "1/2/3", "-0/2", " 0/2"}) {
+    auto r = test::run_shaker("run '" + (dir / "s.json").string() + "' --dry-run --shard '" + shard + "'");
+    EXPECT_EQ(r.exit_code, 2) << shard << ": " << r.output;
+    EXPECT_NE(r.output.find("--shard: expected K/N"), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(test::run_shaker("run '" + (dir / "s.json").string() + "' --dry-run --shard 1/2").exit_code, 0);
+}
+
+TEST(Cli, NegativeSeedIsRefused) {
+  test::TempDir dir;
+  test::write_json(dir / "spec.json", two_particles());
+  auto r = test::run_shaker("run '" + (dir / "spec.json").string() + "' --seed -1 --quiet --out '" + (dir / "out").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--seed"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("1.84467e+19"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
+TEST(Cli, SweptPathLikeStringsWriteOnlyUnderOut) {
+  test::TempDir dir;
+  json spec = two_particles();
+  spec["sweep"] = {{"description", {"../escaped", std::string(300, 'x')}}};
+  test::write_json(dir / "s.json", spec);
+  auto r = test::run_shaker("run '" + (dir / "s.json").string() + "' --quiet --jobs 1 --out '" + (dir / "out").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::set<std::string> top;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) top.insert(e.path().filename().string());
+  EXPECT_EQ(top, (std::set<std::string>{"out", "s.json"}));
+  int records = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "out")) {
+    EXPECT_LE(e.path().filename().string().size(), 100u) << e.path();
+    records += std::filesystem::exists(e.path() / "result.json");
+  }
+  EXPECT_EQ(records, 2);
 }
 
 }  // namespace
