@@ -9,6 +9,7 @@
 
 #include "contact/contact_law.h"
 #include "contact/linear_contact.h"
+#include "scene/time_step_limits.h"
 #include "util/spec_error.h"
 
 namespace shaker::box2d {
@@ -29,6 +30,8 @@ bool has_wall_fixtures(const ContainerSpec& c) { return c.present && (c.floor ||
 }  // namespace
 
 void check_box2d_time_step(const Scene& s, double dt) {
+  // Every run: a step count beyond a long would wrap, whatever --allow-unstable says.
+  check_step_counts(s, dt, s.vibration.active() ? "/box2d/steps_per_cycle" : "/box2d/static_dt");
   if (dt <= kMaxBox2DDt * (1 + 1e-9) || s.allow_unstable) return;
   std::ostringstream m;
   if (s.vibration.active()) {

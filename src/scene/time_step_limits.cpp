@@ -40,15 +40,12 @@ double mean_pair_contact_time(const Scene& s) {
 }  // namespace
 
 void check_time_step_limits(const Scene& s) {
-  std::string field = "/time_step/dt";
-  double dt = 0;
-  if (s.time_step.dt) {
-    dt = *s.time_step.dt;
-  } else {
-    field = "/time_step/fraction_of_contact_time";
-    const double fraction = s.time_step.fraction_of_contact.value_or(0.1);
-    dt = fraction * mean_pair_contact_time(s);
-  }
+  if (s.time_step.dt) return check_step_counts(s, *s.time_step.dt, "/time_step/dt");
+  const double fraction = s.time_step.fraction_of_contact.value_or(0.1);
+  check_step_counts(s, fraction * mean_pair_contact_time(s), "/time_step/fraction_of_contact_time");
+}
+
+void check_step_counts(const Scene& s, double dt, const std::string& field) {
   auto refuse = [&](const std::string& what, double steps, double limit, double min_dt) {
     throw SpecError(field, "gives " + num(steps) + " " + what + " (dt = " + num(dt) + " s); at most " + num(limit) +
                                ", so dt must be >= " + num(min_dt) + " s");

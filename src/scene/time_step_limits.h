@@ -4,6 +4,8 @@
 // derived from dt must be a count a run can take (steps per cycle, steps of a duration or of the
 // settling). A backend converts these to integers; out of range they would wrap.
 
+#include <string>
+
 #include "scene/scene.h"
 
 namespace shaker {
@@ -16,5 +18,9 @@ inline constexpr double kMaxRunSteps = 1e13;
 /// Throws SpecError naming /time_step/dt, /time_step/fraction_of_contact_time or
 /// /materials/particle_particle/nu_n with the allowed range.
 void check_time_step_limits(const Scene& s);
+
+/// The step counts of a run at time step `dt` (s): throws SpecError naming `field` (the knob that
+/// set dt) when one is beyond kMaxStepsPerCycle or kMaxRunSteps.
+void check_step_counts(const Scene& s, double dt, const std::string& field);
 
 }  // namespace shaker

@@ -127,6 +127,16 @@ TEST(SceneSpecMessages, TinyDtNamesTheStepsPerCycleLimitAndTheSmallestDt) {
       << r.output;
 }
 
+TEST(SceneSpecMessages, TinyBox2DStaticStepNamesItsStepCountLimit) {
+  test::TempDir dir;
+  auto r = test::run_shaker("run '" + (test::source_dir() / "experiments/baseline.json").string() +
+                            "' --backend box2d --set vibration.amplitude_over_d=0 --set run.duration=1 --set box2d.static_dt=1e-300"
+                            " --allow-unstable --quiet --out '" + (dir / "o").string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("shaker: error: /box2d/static_dt: gives 1e+300 steps"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "o"));
+}
+
 TEST(SceneSpecMessages, OverdampedPairNamesTheDashpotAndTheCriticalDamping) {
   test::TempDir dir;
   auto r = test::run_shaker("run '" + (test::source_dir() / "experiments/baseline.json").string() +
