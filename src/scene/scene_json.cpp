@@ -265,10 +265,11 @@ void parse_run(JsonObject o, Scene& s) {
       r.settle_enabled = st->get<bool>();
     } else {
       JsonObject so(*st, path);
-      r.settle.min_time = so.number("min_time", kNonNeg, r.settle.min_time);
-      r.settle.max_time = so.number("max_time", kNonNeg, r.settle.max_time);
+      // Bounded like run.duration: a run converts each of these times to a step count.
+      r.settle.min_time = so.number("min_time", Range::closed(0, 1e6), r.settle.min_time);
+      r.settle.max_time = so.number("max_time", Range::closed(0, 1e6), r.settle.max_time);
       r.settle.ke_per_particle_over_mgd = so.number("ke_per_particle_over_mgd", kPos, r.settle.ke_per_particle_over_mgd);
-      r.settle.check_interval = so.number("check_interval", kPos, r.settle.check_interval);
+      r.settle.check_interval = so.number("check_interval", Range::open_closed(0, 1e6), r.settle.check_interval);
       so.finish();
       if (r.settle.min_time > r.settle.max_time)
         throw SpecError(path + "/min_time", "must be <= max_time");

@@ -67,6 +67,8 @@ std::vector<BadSpec> bad_specs() {
       {"OverdampedPairWithFractionOfContactTime", [](json& j) { j["time_step"] = {{"fraction_of_contact_time", 0.1}}; j["materials"]["particle_particle"]["nu_n"] = 5; }, "/materials/particle_particle/nu_n"},
       {"ContainerWiderThanTheParticleLimit", [](json& j) { j["container"]["width_over_d"] = 3e9; }, "/container/width_over_d"},
       {"BedDepthGivingTooManyParticles", [](json& j) { j["particles"].erase("count"); j["particles"]["bed_depth_over_d"] = 1e5; j["container"]["width_over_d"] = 1e6; }, "/particles/bed_depth_over_d"},
+      {"SettleCheckIntervalBeyondAStepCount", [](json& j) { j["run"]["settle"]["check_interval"] = 1e300; }, "/run/settle/check_interval"},
+      {"SettleMaxTimeBeyondAStepCount", [](json& j) { j["run"]["settle"]["max_time"] = 1e300; }, "/run/settle/max_time"},
       {"StaticSceneWithoutDurationOrSettle", [](json& j) { j.erase("vibration"); j["run"] = {{"settle", false}}; }, "/run/duration"},
   };
 }
