@@ -21,7 +21,9 @@ struct SweepPoint {
   nlohmann::json values;   ///< the swept values of this point, by axis
 };
 
-/// Expands the spec; a spec without sweep keys gives one point. Throws SpecError for bad axes.
+/// Expands the spec; a spec without sweep keys gives one point. Throws SpecError for bad axes, an
+/// axis of more than 10000 values or a sweep of more than 100000 points (docs/input_limits.md).
+/// Ids are directory-safe (run/point_id.h).
 /// `backend_filter`, when set, keeps only points of that backend (the --backend switch).
 std::vector<SweepPoint> expand_sweep(const nlohmann::json& spec, const std::string& backend_filter);
 
