@@ -3,14 +3,12 @@
 #include <cstdio>
 #include <sstream>
 
+#include "util/number_format.h"
+
 namespace shaker {
 
 namespace {
-std::string fmt(double v, const char* f = "%.3g") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+std::string fmt(double v, const char* f = "%.3g") { return format_number(v, f); }
 /// A number from the record, or "n/a" when absent or null (undefined quantities are null).
 std::string num(const nlohmann::json& j, const char* key, const char* f = "%.3g") {
   if (!j.contains(key) || !j[key].is_number()) return "n/a";

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <vector>
 
+#include "util/number_format.h"
+
 namespace shaker::report {
 
 namespace {
@@ -44,8 +46,7 @@ Table stability_table(const nlohmann::json& records) {
   t.header = {"backend", "axis", "value", "seeds", "class", "what the oracles or guards said", "run time (s)"};
   for (const auto& r : records) {
     const auto& c = r["case"];
-    char time[32];
-    std::snprintf(time, sizeof time, "%.1f", r.value("wall_time_s", 0.0));
+    const std::string time = format_number(r.value("wall_time_s", 0.0), "%.1f");
     t.rows.push_back({c["backend"].get<std::string>(), c["axis"].get<std::string>(), c["value"].get<std::string>(),
                       std::to_string(c.value("replicates", 1)), label(r["verdict"]["class"]), r["verdict"]["summary"].get<std::string>(), time});
   }

@@ -3,14 +3,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "util/number_format.h"
+
 namespace shaker::report {
 
-std::string fmt(double x) {
-  if (!std::isfinite(x)) return "n/a";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", x);
-  return b;
-}
+std::string fmt(double x) { return format_finite(x, "%.3g"); }
 
 std::string fmt_interval(const Combined& c) {
   if (!c.defined()) return "n/a";
@@ -20,21 +17,14 @@ std::string fmt_interval(const Combined& c) {
 
 std::string fmt_difference(const Combined& d) {
   if (!d.defined()) return "n/a";
-  char b[32];
-  std::snprintf(b, sizeof b, "%+.3g", d.value);
-  std::string s = std::string("Δ ") + b;
+  std::string s = "Δ " + format_number(d.value, "%+.3g");
   if (!d.has_interval()) return s + " ± n/a";
   s += " ± " + fmt(d.half());
   if (d.above_zero() || d.below_zero()) s += " ✱";
   return s;
 }
 
-std::string csv_num(double x) {
-  if (!std::isfinite(x)) return "";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.10g", x);
-  return b;
-}
+std::string csv_num(double x) { return format_finite(x, "%.10g", ""); }
 
 std::string fmt_coverage(int seeds, double cycles) {
   char b[64];

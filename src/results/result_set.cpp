@@ -8,6 +8,7 @@
 
 #include "scene/reference_configuration.h"
 #include "scene/scene_json.h"
+#include "util/number_format.h"
 #include "util/spec_error.h"
 
 namespace shaker::report {
@@ -58,15 +59,7 @@ json without_paths(const json& spec, const std::vector<std::string>& pointers) {
 
 namespace {
 
-std::string leaf_text(const json& v) {
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_number()) {
-    char b[32];
-    std::snprintf(b, sizeof b, "%g", v.get<double>());
-    return b;
-  }
-  return v.dump();
-}
+std::string leaf_text(const json& v) { return json_leaf_text(v); }
 
 std::string path_text(const std::string& ptr) {
   std::string s = ptr.substr(ptr.empty() ? 0 : 1);
