@@ -200,11 +200,14 @@ ResolvedContact resolve_contact(const Scene& s) {
     double zeta = nu_eff / (2 * std::sqrt(k_eff * m_eff));
     consider(pass == 0 ? "particle-particle normal (d_min pair)" : "particle-wall normal (d_min)",
              std::sqrt(k_eff / m_eff), zeta);
-    if (r.model.reads_param(kTangentialStiffness) && kt_eff > 0)  // a tangential spring
+    // A tangential law acts only through its Coulomb cap mu F_n: with mu = 0 it exerts no force,
+    // the contact has no tangential-rotational mode, and the bound is the normal one alone.
+    const bool tangential_force = law.mu > 0;
+    if (r.model.reads_param(kTangentialStiffness) && kt_eff > 0 && tangential_force)  // a tangential spring
       consider(pass == 0 ? "particle-particle tangential-rotational (d_min pair)"
                          : "particle-wall tangential-rotational (d_min)",
                std::sqrt(f_rot * kt_eff / m_eff), 0);
-    if (r.model.reads_param(kTangentialViscosity) && law.gamma_t > 0)
+    if (r.model.reads_param(kTangentialViscosity) && law.gamma_t > 0 && tangential_force)
       // Explicit viscous slip relaxation: stable for rate * dt < 2.
       r.dt_stable = std::min(r.dt_stable, 2.0 * m_eff / (f_rot * law.gamma_t));
   }
