@@ -11,9 +11,13 @@
 // Each step is classified into one window:
 //   flight : no particle touches the floor at the end of the step;
 //   impact : from a landing (first floor contact after a flight of >= 1 degree of phase) until the
-//            bed has been brought to the container's velocity, i.e. through the first step with
-//            u >= -0.01 a omega; capped at 90 degrees of phase;
+//            floor-force transient has decayed: up to the first step at which the floor's excess
+//            over the quasi-static load, F_floor - M (g + a_container), smoothed by a trailing
+//            mean over 2 degrees of phase, has fallen to 10 % of its peak since the landing (so
+//            the window holds the whole force peak); capped at 90 degrees of phase;
 //   rest   : every other step with floor contact.
+
+#include <vector>
 
 #include "observe/observer.h"
 
@@ -41,10 +45,19 @@ class BedMotion {
   long anchors() const { return anchors_; }
   /// Largest |P_frame - P_integrated| at a re-anchoring, relative to M g T (0 when never re-anchored).
   double max_anchor_residual() const { return max_residual_; }
-  double u_tolerance() const { return eps_u_; }
+  /// Fraction of the impact's peak floor excess at which the impact ends.
+  static constexpr double kImpactEndFraction = 0.1;
+  /// Phase span (degrees) of the trailing mean that smooths the floor excess.
+  static constexpr double kSmoothingDeg = 2.0;
 
  private:
-  double mass_ = 0, weight_ = 0, dt_ = 0, eps_u_ = 0, impulse_scale_ = 0;
+  double mass_ = 0, weight_ = 0, dt_ = 0, impulse_scale_ = 0;
+  double prev_vc_ = 0;
+  bool have_vc_ = false;
+  double peak_excess_ = 0;
+  long smooth_steps_ = 1;
+  std::vector<double> recent_;  ///< the last smooth_steps_ excesses of the impact (ring)
+  double recent_sum_ = 0;
   long min_flight_steps_ = 1, impact_cap_steps_ = 1;
   double p_ = 0;
   bool have_p_ = false;

@@ -57,6 +57,7 @@ void ConvectionCells::make_grid(const Frame& f) {
   } else {
     H_ = p95_top(f), H_source_ = "first_frame_p95_particle_top";
   }
+  band_.begin(ctx_.width, d, H_, ctx_.measure_cycles);
 }
 
 void ConvectionCells::add_segment(int b, double x0, double y0, double x1, double y1) {
@@ -82,10 +83,10 @@ void ConvectionCells::on_frame(const Frame& f) {
   int block = -1;
   const bool paired = strobe_.on_frame(f, [&](std::size_t, double x0, double y0, double x1, double y1) {
     if (block < 0) block = plan_.block_of(strobe_.cycle());
-    if (block >= 0) add_segment(block, x0, y0, x1, y1);
+    if (block >= 0) add_segment(block, x0, y0, x1, y1), band_.add(strobe_.cycle(), x0, y0, y1 - y0);
   });
   if (paired && block < 0) block = plan_.block_of(strobe_.cycle());
-  if (paired && block >= 0) block_cycles_[block] += 1;
+  if (paired && block >= 0) block_cycles_[block] += 1, band_.end_cycle(strobe_.cycle());
 }
 
 ConvectionCells::Counts ConvectionCells::sum_blocks(const std::vector<int>& blocks) const {
@@ -277,11 +278,13 @@ nlohmann::json ConvectionCells::finish() {
       } else {
         cell.J.value = fa.net(), cell.J_down.value = fa.down, cell.J_up.value = fa.up;
       }
-      cell.direction = cell.J.above_zero() ? "down" : cell.J.below_zero() ? "up" : "none";
+      cell.J_direction = cell.J.above_zero() ? "down" : cell.J.below_zero() ? "up" : "none";
+      cell.band = band_.reading(side);
+      cell.direction = cell.band.direction;
     }
   }
 
-  j["definition"] = "docs/observables.md#convection (v1)";
+  j["definition"] = "docs/observables.md#convection (v2)";
   j["cycles"] = all.cycles;
   j["line_spacing_m"] = dl_;
   j["xbin_m"] = dx_;
@@ -290,11 +293,19 @@ nlohmann::json ConvectionCells::finish() {
   j["H_over_d"] = H_ / d;
   j["H_source"] = H_source_;
   j["file"] = "stream_function.csv";
+  j["band"] = {{"width_over_d", WallBandFlux::kBandWidthOverD},
+               {"depth_low_over_H", WallBandFlux::kDepthLowOverH},
+               {"depth_high_over_H", WallBandFlux::kDepthHighOverH},
+               {"row_over_d", WallBandFlux::kRowOverD}};
   for (int side = 0; side < 2; ++side) {
     const Cell& c = cell_[side];
     nlohmann::json& o = j[side == 0 ? "left" : "right"];
     const double Hs = H_ > 0 ? H_ : kNaN;
     o["direction"] = c.direction;
+    o["J_direction"] = c.J_direction;
+    o["band_dy_rel_over_d_per_cycle"] = num(c.band.dy_rel.value / d);
+    o["band_flux_down_per_cycle"] = num(c.band.flux_down.value);
+    o["band_particles"] = num(c.band.particles.value);
     o["w_over_d"] = num(c.w / d);
     o["h_over_d"] = num(c.h / d);
     o["h_over_H"] = num(c.h / Hs);
@@ -312,6 +323,8 @@ nlohmann::json ConvectionCells::finish() {
       e.value /= s, e.lo /= s, e.hi /= s, e.se /= s;
       return e;
     };
+    o["ci95"]["band_dy_rel_over_d_per_cycle"] = interval_json(scaled(c.band.dy_rel, d));
+    o["ci95"]["band_flux_down_per_cycle"] = interval_json(c.band.flux_down);
     o["ci95"]["w_over_d"] = interval_json(scaled(c.w_est, d));
     o["ci95"]["h_over_d"] = interval_json(scaled(c.h_est, d));
     o["ci95"]["h_over_H"] = interval_json(scaled(c.h_est, Hs));

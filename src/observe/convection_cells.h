@@ -16,7 +16,8 @@
 // width-mean flux (J = -psi for the left wall, +psi for the right), averaged over the 5 lines
 // within +-1 d of h. J's 95 % interval is cross-fitted (each block's J is evaluated at the centre
 // found from the other half of the blocks), so that locating the extremum in noise cannot by
-// itself make J look significant; direction = "down" / "up" when that interval excludes zero.
+// itself make J look significant. J, w and h are the strength and geometry of the cell; the
+// direction comes from the model-free wall band (WallBandFlux), which needs no located centre.
 
 #include <cstdint>
 #include <string>
@@ -26,6 +27,7 @@
 #include "observe/block_stats.h"
 #include "observe/observer.h"
 #include "observe/stroboscope.h"
+#include "observe/wall_band_flux.h"
 
 namespace shaker {
 
@@ -47,7 +49,9 @@ class ConvectionCells : public Observer {
     double net() const { return down - up - share; }
   };
   struct Cell {
-    std::string direction = "none";
+    std::string direction = "none";    ///< from the wall band
+    std::string J_direction = "none";  ///< from the cross-fitted J interval (down / up / none)
+    WallBandFlux::Reading band;
     Centre centre;
     double w = kNaN, h = kNaN;  ///< m
     Estimate w_est, h_est;      ///< jackknife over blocks (m)
@@ -93,6 +97,7 @@ class ConvectionCells : public Observer {
   double H_ = 0;
   std::string H_source_;
   Cell cell_[2];
+  WallBandFlux band_;
   std::vector<double> psi_, psi_s_;
   std::string csv_;
 };

@@ -22,6 +22,7 @@ void WallContacts::begin(const RunContext& ctx) {
   contacts_lr_.assign(static_cast<std::size_t>(bins_) * 2, 0.0);
   class_onsets_.assign(cycles_ * kMotions, 0.0);
   class_steps_.assign(cycles_ * kMotions, 0.0);
+  class_contacts_.assign(cycles_ * kMotions, 0.0);
   onsets_lr_.assign(cycles_ * 2, 0.0);
   steps_seen_.assign(cycles_, 0);
 }
@@ -39,9 +40,11 @@ void WallContacts::on_step(const StepSample& s) {
   onsets_[k] += onsets;
   contacts_lr_[2 * b] += nl, contacts_lr_[2 * b + 1] += nr;
   onsets_lr_[2 * c] += l[Wall::Left].onsets, onsets_lr_[2 * c + 1] += l[Wall::Right].onsets;
-  const Motion m = motion_.window() == BedWindow::Rest ? Resting : motion_.u() > 0 ? Rising : Falling;
+  const BedWindow w = motion_.window();
+  const Motion m = w == BedWindow::Rest ? Resting : w == BedWindow::Impact ? Impact : motion_.u() > 0 ? Rising : Falling;
   class_onsets_[c * kMotions + m] += onsets;
   class_steps_[c * kMotions + m] += 1;
+  class_contacts_[c * kMotions + m] += nl + nr;
   ++steps_seen_[c];
 }
 
@@ -70,16 +73,23 @@ nlohmann::json WallContacts::finish() {
     per_cycle_ci.push_back(interval_json(e));
   }
   const double dt = ctx_.dt;
-  const char* names[kMotions] = {"rising", "falling", "resting"};
-  j["definition"] = "docs/observables.md#wall_contacts (v1)";
+  const char* names[kMotions] = {"rising", "falling", "resting", "impact"};
+  j["definition"] = "docs/observables.md#wall_contacts (v2)";
   j["cycles"] = static_cast<long>(done.size());
   j["phase_deg"] = phase_bin_centres_deg(bins_);
   j["contacts_mean"] = num_array(mean_contacts);
   j["per_cycle"] = num_array(per_cycle);
   j["per_cycle_ci95"] = per_cycle_ci;
   const Estimate total = block_mean(series([&](long c) {
-    return class_onsets_[c * kMotions] + class_onsets_[c * kMotions + 1] + class_onsets_[c * kMotions + 2];
+    double sum = 0;
+    for (int m = 0; m < kMotions; ++m) sum += class_onsets_[c * kMotions + m];
+    return sum;
   }));
+  const auto contact_total = series([&](long c) {
+    double sum = 0;
+    for (int m = 0; m < kMotions; ++m) sum += class_contacts_[c * kMotions + m];
+    return sum;
+  });
   j["onsets_total_per_cycle"] = num(total.value);
   j["ci95"]["onsets_total_per_cycle"] = interval_json(total);
   for (int m = 0; m < kMotions; ++m) {
@@ -97,7 +107,41 @@ nlohmann::json WallContacts::finish() {
     j["ci95"]["onsets_" + n + "_per_cycle"] = interval_json(per);
     j["ci95"][n + "_deg"] = interval_json(deg);
     j["ci95"]["onsets_" + n + "_per_s"] = interval_json(rate);
+    const Estimate share = block_ratio(series([&](long c) { return class_contacts_[c * kMotions + m]; }), contact_total);
+    j[n + "_contact_time_fraction"] = num(share.value);
+    j["ci95"][n + "_contact_time_fraction"] = interval_json(share);
   }
+  // Rising against falling under four definitions. Per cycle: counts; per second: each cycle's
+  // onsets over the time spent in the class. "impact apart" leaves the impact out; "impact as
+  // falling" counts it with the fall. The verdict of each: "rising" or "falling" when the 95 %
+  // interval of the difference excludes zero, else "undecided".
+  auto compare = [&](bool rate, bool impact_falls) {
+    const Estimate diff = block_mean(series([&](long c) {
+      const double* on = &class_onsets_[c * kMotions];
+      const double* st = &class_steps_[c * kMotions];
+      const double r = on[Rising], f = on[Falling] + (impact_falls ? on[Impact] : 0.0);
+      if (!rate) return r - f;
+      const double tr = st[Rising] * dt, tf = (st[Falling] + (impact_falls ? st[Impact] : 0.0)) * dt;
+      return tr > 0 && tf > 0 ? r / tr - f / tf : kNaN;
+    }));
+    nlohmann::json o;
+    o["rising_minus_falling"] = num(diff.value);
+    o["ci95"] = interval_json(diff);
+    o["verdict"] = diff.above_zero() ? "rising" : diff.below_zero() ? "falling" : "undecided";
+    return o;
+  };
+  nlohmann::json& rvf = j["rising_vs_falling"];
+  rvf["per_cycle_impact_apart"] = compare(false, false);
+  rvf["per_s_impact_apart"] = compare(true, false);
+  rvf["per_cycle_impact_as_falling"] = compare(false, true);
+  rvf["per_s_impact_as_falling"] = compare(true, true);
+  std::string common;
+  for (const auto& [k, v] : rvf.items()) {
+    const std::string verdict = v["verdict"].get<std::string>();
+    if (common.empty()) common = verdict;
+    else if (common != verdict) common = "depends_on_definition";
+  }
+  rvf["under_every_definition"] = common;
   const Estimate left = block_mean(series([&](long c) { return onsets_lr_[2 * c]; }));
   const Estimate right = block_mean(series([&](long c) { return onsets_lr_[2 * c + 1]; }));
   j["onsets_left_per_cycle"] = num(left.value);

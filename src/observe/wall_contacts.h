@@ -3,10 +3,13 @@
 // falls, or rests relative to the container (docs/observables.md, "wall_contacts").
 //
 // The bed's motion relative to the container comes from BedMotion (momentum integrated from the
-// wall loads, re-anchored at each phase-0 frame): a step is "resting" in BedMotion's rest window,
-// otherwise "rising" when the bed's centre-of-mass velocity relative to the container u > 0 and
-// "falling" when u <= 0 (this includes the impact window, where the bed is still moving down
-// relative to the floor).
+// wall loads, re-anchored at each phase-0 frame): a step is "impact" or "resting" in BedMotion's
+// impact and rest windows; a flight step is "rising" when the bed's centre-of-mass velocity
+// relative to the container u > 0 and "falling" when u <= 0. The impact is its own class: it is
+// neither free fall nor rest, and counting it with either decides a rising-against-falling
+// comparison by definition. Onsets are given per cycle, per second of each class and per degree,
+// with each class's share of the wall-contact time; `rising_vs_falling` compares the classes under
+// four definitions (counts or rates, the impact apart or counted as falling).
 
 #include <string>
 #include <utility>
@@ -21,8 +24,8 @@ namespace shaker {
 
 class WallContacts : public Observer {
  public:
-  enum Motion { Rising = 0, Falling = 1, Resting = 2 };
-  static constexpr int kMotions = 3;
+  enum Motion { Rising = 0, Falling = 1, Resting = 2, Impact = 3 };
+  static constexpr int kMotions = 4;
 
   explicit WallContacts(int bins = kPhaseBins) : bins_(bins) {}
   std::string name() const override { return "wall_contacts"; }
@@ -44,6 +47,7 @@ class WallContacts : public Observer {
   std::vector<double> contacts_, onsets_;       ///< [cycle][bin]: sum of active contacts, onsets (both walls)
   std::vector<double> contacts_lr_;             ///< [bin][2] sums over all cycles (left, right)
   std::vector<double> class_onsets_, class_steps_;  ///< [cycle][motion]
+  std::vector<double> class_contacts_;          ///< [cycle][motion]: sum over steps of active contacts
   std::vector<double> onsets_lr_;               ///< [cycle][2]
   std::vector<long> steps_seen_;
   std::string csv_;

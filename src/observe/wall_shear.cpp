@@ -25,6 +25,50 @@ void WallShear::begin(const RunContext& ctx) {
   down_.assign(cycles_, 0.0), up_.assign(cycles_, 0.0), net_.assign(cycles_, 0.0);
   left_.assign(cycles_, 0.0), right_.assign(cycles_, 0.0);
   steps_seen_.assign(cycles_, 0);
+  cyc_ft_.assign(spc_, 0.0);
+  cyc_win_.assign(spc_, 0);
+  shift_imp_.assign(static_cast<std::size_t>(cycles_) * kEdgeShifts * kBedWindows, 0.0);
+}
+
+namespace {
+constexpr const char* kShiftNames[4] = {"landing_minus_5deg", "landing_plus_5deg", "impact_end_minus_5deg",
+                                        "impact_end_plus_5deg"};
+}  // namespace
+
+void WallShear::close_cycle(long c) {
+  // Each impact run [s, e) of the cycle, relabelled with one edge moved by delta steps (5 degrees):
+  // the landing earlier (flight steps before it become impact) or later (its first steps become
+  // flight), the impact's end earlier (its last steps become rest) or later (rest steps after it
+  // become impact). Runs are cut at the cycle's ends.
+  const long delta = std::max(1L, std::lround(5.0 * spc_ / 360.0));
+  const int F = static_cast<int>(BedWindow::Flight), I = static_cast<int>(BedWindow::Impact),
+            R = static_cast<int>(BedWindow::Rest);
+  std::vector<unsigned char> lab(spc_);
+  for (int v = 0; v < kEdgeShifts; ++v) {
+    lab = cyc_win_;
+    for (long k = 0; k < spc_;) {
+      if (cyc_win_[k] != I) {
+        ++k;
+        continue;
+      }
+      long e = k;
+      while (e < spc_ && cyc_win_[e] == I) ++e;
+      const long st = k;
+      if (v == 0) {
+        for (long q = std::max(0L, st - delta); q < st; ++q)
+          if (cyc_win_[q] == F) lab[q] = I;
+      } else if (v == 1) {
+        for (long q = st; q < std::min(e, st + delta); ++q) lab[q] = F;
+      } else if (v == 2) {
+        for (long q = std::max(st, e - delta); q < e; ++q) lab[q] = R;
+      } else {
+        for (long q = e; q < std::min(spc_, e + delta) && cyc_win_[q] == R; ++q) lab[q] = I;
+      }
+      k = e;
+    }
+    double* out = &shift_imp_[(static_cast<std::size_t>(c) * kEdgeShifts + v) * kBedWindows];
+    for (long q = 0; q < spc_; ++q) out[lab[q]] += cyc_ft_[q];
+  }
 }
 
 void WallShear::on_step(const StepSample& s) {
@@ -45,7 +89,9 @@ void WallShear::on_step(const StepSample& s) {
   win_steps_[c * kBedWindows + w] += 1;
   win_imp_[c * kBedWindows + w] += ft * dt;
   bin_win_[static_cast<std::size_t>(b) * kBedWindows + w] += 1;
-  ++steps_seen_[c];
+  const long q = s.step_in_cycle - 1;
+  if (q >= 0 && q < spc_) cyc_ft_[q] = ft * dt, cyc_win_[q] = static_cast<unsigned char>(w);
+  if (++steps_seen_[c] == spc_) close_cycle(c);
 }
 
 nlohmann::json WallShear::finish() {
@@ -86,6 +132,48 @@ nlohmann::json WallShear::finish() {
     win_net[w] = block_mean(series([&](long c) { return win_imp_[c * kBedWindows + w] / T; }));
     win_deg[w] = block_mean(series([&](long c) { return win_steps_[c * kBedWindows + w] * 360.0 / spc_; }));
   }
+  // Edge shifts of the event windows.
+  Estimate shift_net[kEdgeShifts][kBedWindows];
+  for (int v = 0; v < kEdgeShifts; ++v)
+    for (int w = 0; w < kBedWindows; ++w)
+      shift_net[v][w] = block_mean(series([&](long c) {
+        return shift_imp_[(static_cast<std::size_t>(c) * kEdgeShifts + v) * kBedWindows + w] / T;
+      }));
+  // Fixed phase windows: each bin belongs to the event window that holds most of its steps; the
+  // same bins in every cycle. Variants move each boundary between windows by one bin (5 degrees).
+  std::vector<int> bin_label(bins_, static_cast<int>(BedWindow::Rest));
+  for (int b = 0; b < bins_; ++b) {
+    const double* bw = &bin_win_[static_cast<std::size_t>(b) * kBedWindows];
+    bin_label[b] = static_cast<int>(std::max_element(bw, bw + kBedWindows) - bw);
+  }
+  auto fixed_split = [&](const std::vector<int>& label, Estimate* out) {
+    for (int w = 0; w < kBedWindows; ++w)
+      out[w] = block_mean(series([&](long c) {
+        double sum = 0;
+        for (int b = 0; b < bins_; ++b)
+          if (label[b] == w) sum += tang_[static_cast<std::size_t>(c) * bins_ + b] * ctx_.dt;
+        return sum / T;
+      }));
+  };
+  Estimate fixed_net[kBedWindows];
+  fixed_split(bin_label, fixed_net);
+  std::vector<std::vector<int>> fixed_variants;
+  for (int b = 0; b < bins_; ++b) {
+    const int a = bin_label[(b + bins_ - 1) % bins_], z = bin_label[b];
+    if (a == z) continue;
+    // Boundary between bin b-1 (window a) and bin b (window z): move it one bin either way.
+    std::vector<int> earlier = bin_label, later = bin_label;
+    earlier[(b + bins_ - 1) % bins_] = z;
+    later[b] = a;
+    fixed_variants.push_back(earlier), fixed_variants.push_back(later);
+  }
+  double fixed_max_change[kBedWindows] = {0, 0, 0};
+  for (const auto& lab : fixed_variants) {
+    Estimate e[kBedWindows];
+    fixed_split(lab, e);
+    for (int w = 0; w < kBedWindows; ++w)
+      fixed_max_change[w] = std::max(fixed_max_change[w], std::abs(e[w].value - fixed_net[w].value));
+  }
   int bmin = -1, bmax = -1;
   for (int b = 0; b < bins_; ++b) {
     if (!std::isfinite(tv[b])) continue;
@@ -96,7 +184,7 @@ nlohmann::json WallShear::finish() {
   const double peak_down = bmin >= 0 ? std::max(0.0, -tv[bmin]) : kNaN;
   const double peak_up = bmax >= 0 ? std::max(0.0, tv[bmax]) : kNaN;
 
-  j["definition"] = "docs/observables.md#wall_shear (v1)";
+  j["definition"] = "docs/observables.md#wall_shear (v2)";
   j["cycles"] = static_cast<long>(done.size());
   j["bins"] = bins_;
   j["bed_weight_N"] = Mg;
@@ -124,6 +212,27 @@ nlohmann::json WallShear::finish() {
     j["ci95"]["net_by_window"][window_name(BedWindow(w))] = interval_json(win_net[w]);
     j["ci95"]["window_deg"][window_name(BedWindow(w))] = interval_json(win_deg[w]);
   }
+  // The split's sensitivity to its window edges.
+  for (int w = 0; w < kBedWindows; ++w) {
+    const char* wn = window_name(BedWindow(w));
+    double change = 0;
+    for (int v = 0; v < kEdgeShifts; ++v) {
+      j["net_by_window_edge_shift"][kShiftNames[v]][wn] = num(shift_net[v][w].value);
+      change = std::max(change, std::abs(shift_net[v][w].value - win_net[w].value));
+    }
+    const double half = win_net[w].has_interval() ? 0.5 * (win_net[w].hi - win_net[w].lo) : kNaN;
+    j["edge_shift"]["max_change_N"][wn] = num(change);
+    j["edge_shift"]["ci95_half_width_N"][wn] = num(half);
+    j["edge_shift"]["within_ci95"][wn] = std::isfinite(half) ? nlohmann::json(change <= half) : nullptr;
+    j["net_by_fixed_window"][wn] = num(fixed_net[w].value);
+    j["ci95"]["net_by_fixed_window"][wn] = interval_json(fixed_net[w]);
+    j["fixed_window_deg"][wn] = std::count(bin_label.begin(), bin_label.end(), w) * 360.0 / bins_;
+    const double fhalf = fixed_net[w].has_interval() ? 0.5 * (fixed_net[w].hi - fixed_net[w].lo) : kNaN;
+    j["fixed_window_edge_shift"]["max_change_N"][wn] = num(fixed_max_change[w]);
+    j["fixed_window_edge_shift"]["within_ci95"][wn] =
+        std::isfinite(fhalf) ? nlohmann::json(fixed_max_change[w] <= fhalf) : nullptr;
+  }
+  j["edge_shift"]["shift_deg"] = 5.0;
   j["peak_down_N"] = num(peak_down);
   j["peak_up_N"] = num(peak_up);
   j["peak_down_phase_deg"] = bmin >= 0 ? num(centres[bmin]) : nullptr;
@@ -141,7 +250,7 @@ nlohmann::json WallShear::finish() {
                      {"impacts_capped_at_90deg", motion_.capped_impacts()},
                      {"momentum_anchors", motion_.anchors()},
                      {"max_anchor_residual_over_MgT", motion_.max_anchor_residual()},
-                     {"impact_end_u_tolerance_m_s", motion_.u_tolerance()}};
+                     {"impact_end_floor_excess_fraction", BedMotion::kImpactEndFraction}};
   j["file"] = "wall_shear.csv";
 
   CsvText csv({"phase_deg", "tangential_N", "tangential_lo_N", "tangential_hi_N", "normal_N", "normal_lo_N",

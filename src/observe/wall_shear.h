@@ -7,6 +7,9 @@
 // (72 bins of 5 degrees). Per cycle: impulse_down = -sum(min(F_t, 0)) dt, impulse_up =
 // sum(max(F_t, 0)) dt, net = sum(F_t) dt / T (the cycle-mean force), and the net split by the bed
 // windows of BedMotion (flight / impact / rest), each a contribution to the cycle-mean force.
+// The same split is also given by fixed phase windows (each phase bin assigned to the event window
+// that holds most of its steps) and with each window edge moved by +-5 degrees, so a reader can see
+// whether a conclusion about the split depends on where an edge lies.
 
 #include <string>
 #include <utility>
@@ -46,6 +49,12 @@ class WallShear : public Observer {
   std::vector<double> left_, right_;     ///< [cycle] net impulse of each side wall (N s)
   std::vector<double> win_imp_;          ///< [cycle][window] net impulse (N s)
   std::vector<long> steps_seen_;         ///< [cycle]
+  // Edge shifts of the event windows, evaluated at the end of each cycle from its steps.
+  static constexpr int kEdgeShifts = 4;  ///< landing -5, landing +5, impact end -5, impact end +5 deg
+  void close_cycle(long c);
+  std::vector<double> cyc_ft_;           ///< the open cycle's F_t dt per step
+  std::vector<unsigned char> cyc_win_;   ///< the open cycle's window per step
+  std::vector<double> shift_imp_;        ///< [cycle][shift][window] net impulse (N s)
   std::string csv_;
 };
 

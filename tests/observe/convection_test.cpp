@@ -70,8 +70,13 @@ TEST(ObserveConvection, PrescribedRigidCirculationGivesItsCentre) {
   const double J_left = 0.02 * (81 - 0.5) / 2, J_right = 0.02 * (100 - 0.5) / 2;
   EXPECT_NEAR(j["left"]["J_per_cycle"].get<double>(), J_left, 0.1 * J_left);
   EXPECT_NEAR(j["right"]["J_per_cycle"].get<double>(), J_right, 0.1 * J_right);
+  EXPECT_EQ(j["left"]["J_direction"], "down");
+  EXPECT_EQ(j["right"]["J_direction"], "down");
+  // The wall band (3 d) reaches into the left cell, which moves down there; the right cell stops
+  // 3 d short of its wall, so nothing in that band moves.
   EXPECT_EQ(j["left"]["direction"], "down");
-  EXPECT_EQ(j["right"]["direction"], "down");
+  EXPECT_LT(j["left"]["band_dy_rel_over_d_per_cycle"].get<double>(), 0);
+  EXPECT_EQ(j["right"]["direction"], "none");
   // A rigid rotation is pure circulation: nothing crosses a segment upward on the wall side of the centre,
   // and there is no net flux through a whole line.
   EXPECT_LT(j["left"]["J_up_per_cycle"].get<double>(), 0.02 * J_left);
@@ -96,11 +101,27 @@ TEST(ObserveConvection, ReversedCirculationAtOneWallReadsUp) {
   const std::vector<RigidCell> cells = {{12 * d, 14 * d, 9 * d, -0.02}, {38 * d, 14 * d, 9 * d, -0.02}};
   ConvectionCells obs;
   const nlohmann::json j = run_convection(obs, 60, [&](long c, auto& x, auto& y) { rotate(x0, y0, cells, c, x, y); });
-  EXPECT_EQ(j["left"]["direction"], "up");
-  EXPECT_EQ(j["right"]["direction"], "down");
+  EXPECT_EQ(j["left"]["J_direction"], "up");
+  EXPECT_EQ(j["right"]["J_direction"], "down");
   EXPECT_LT(j["left"]["J_per_cycle"].get<double>(), 0);
   EXPECT_NEAR(j["left"]["w_over_d"].get<double>(), 12, 0.5);
   EXPECT_NEAR(j["left"]["h_over_d"].get<double>(), 14, 0.5);
+}
+
+TEST(ObserveConvection, WallBandReadsTheFlowNextToEachWall) {
+  // Cells that touch their walls: counter-clockwise at both, so down at the left wall and up at the
+  // right one; the band's direction needs no cell centre.
+  std::vector<double> x0, y0;
+  test::lattice(50 * d, 25 * d, d, 9, x0, y0);
+  const std::vector<RigidCell> cells = {{10 * d, 13 * d, 10 * d, 0.02}, {40 * d, 13 * d, 10 * d, 0.02}};
+  ConvectionCells obs;
+  const nlohmann::json j = run_convection(obs, 60, [&](long c, auto& x, auto& y) { rotate(x0, y0, cells, c, x, y); });
+  EXPECT_EQ(j["left"]["direction"], "down");
+  EXPECT_EQ(j["right"]["direction"], "up");
+  EXPECT_GT(j["left"]["band_flux_down_per_cycle"].get<double>(), 0);
+  EXPECT_LT(j["right"]["band_flux_down_per_cycle"].get<double>(), 0);
+  EXPECT_TRUE(j["left"]["ci95"]["band_dy_rel_over_d_per_cycle"].is_array());
+  EXPECT_EQ(j["band"]["width_over_d"].get<double>(), 3.0);
 }
 
 /// Particles rattle about fixed homes (iid Gaussian, sigma = 0.05 d per axis), optionally all

@@ -14,7 +14,7 @@ TEST(ObserveWallContacts, OnsetsAreSplitByTheBedMotionRelativeToTheContainer) {
   test::BedCycle bed;
   bed.build(run);
   // Onsets at known steps: k = 200 (100 deg, bed rising after take-off), k = 480 (240 deg, falling
-  // towards the floor), k = 505 (impact: still moving down relative to the floor), k = 600 (rest).
+  // towards the floor), k = 505 (impact: its own class), k = 600 (rest).
   run.loads = [&](long, long k, WallLoads& l) {
     bed.loads(k, l, run.ctx.mu_pw);
     l[Wall::Left].contacts = 3, l[Wall::Right].contacts = bed.window(k) == test::BedCycle::Flight ? 1 : 2;
@@ -32,7 +32,8 @@ TEST(ObserveWallContacts, OnsetsAreSplitByTheBedMotionRelativeToTheContainer) {
   run.drive({&obs});
   const nlohmann::json j = obs.finish();
   EXPECT_DOUBLE_EQ(j["onsets_rising_per_cycle"].get<double>(), 2);
-  EXPECT_DOUBLE_EQ(j["onsets_falling_per_cycle"].get<double>(), 4);
+  EXPECT_DOUBLE_EQ(j["onsets_falling_per_cycle"].get<double>(), 3);
+  EXPECT_DOUBLE_EQ(j["onsets_impact_per_cycle"].get<double>(), 1);
   EXPECT_DOUBLE_EQ(j["onsets_resting_per_cycle"].get<double>(), 4);
   EXPECT_DOUBLE_EQ(j["onsets_total_per_cycle"].get<double>(), 10);
   EXPECT_DOUBLE_EQ(j["onsets_left_per_cycle"].get<double>(), 8);
@@ -45,10 +46,31 @@ TEST(ObserveWallContacts, OnsetsAreSplitByTheBedMotionRelativeToTheContainer) {
     EXPECT_DOUBLE_EQ(j["per_cycle"][b].get<double>(), expect) << "bin " << b;
     EXPECT_DOUBLE_EQ(j["contacts_mean"][b].get<double>(), b >= 8 && b < 50 ? 4 : 5) << "bin " << b;
   }
-  // Durations: rising + falling + resting = 360 degrees; resting = the rest window (140 deg).
-  const double sum = j["rising_deg"].get<double>() + j["falling_deg"].get<double>() + j["resting_deg"].get<double>();
-  EXPECT_NEAR(sum, 360, 1e-9);
-  EXPECT_NEAR(j["resting_deg"].get<double>(), 140, 1e-9);
+  // Durations: the four classes fill the cycle; impact = the 20 impact steps and the 3 steps of the
+  // floor excess's trailing mean (11.5 deg), resting = the rest of the contact (138.5 deg).
+  const double rise = j["rising_deg"].get<double>(), fall = j["falling_deg"].get<double>();
+  EXPECT_NEAR(rise + fall + j["resting_deg"].get<double>() + j["impact_deg"].get<double>(), 360, 1e-9);
+  EXPECT_NEAR(j["resting_deg"].get<double>(), 138.5, 1e-9);
+  EXPECT_NEAR(j["impact_deg"].get<double>(), 11.5, 1e-9);
+  // Rates per second of each class.
+  const double T = run.ctx.period;
+  EXPECT_NEAR(j["onsets_rising_per_s"].get<double>(), 2 / (rise / 360 * T), 1e-6);
+  EXPECT_NEAR(j["onsets_impact_per_s"].get<double>(), 1 / (11.5 / 360 * T), 1e-6);
+  // Shares of the wall-contact time: 4 contacts in flight, 5 otherwise.
+  const double contact_time = 4 * 210 + 5 * 150;
+  EXPECT_NEAR(j["resting_contact_time_fraction"].get<double>(), 5 * 138.5 / contact_time, 1e-9);
+  EXPECT_NEAR(j["impact_contact_time_fraction"].get<double>(), 5 * 11.5 / contact_time, 1e-9);
+  // Rising against falling under the four definitions; identical cycles decide each one.
+  const auto& rvf = j["rising_vs_falling"];
+  EXPECT_DOUBLE_EQ(rvf["per_cycle_impact_apart"]["rising_minus_falling"].get<double>(), -1);
+  EXPECT_DOUBLE_EQ(rvf["per_cycle_impact_as_falling"]["rising_minus_falling"].get<double>(), -2);
+  EXPECT_EQ(rvf["per_cycle_impact_apart"]["verdict"], "falling");
+  const double rate_apart = 2 / (rise / 360 * T) - 3 / (fall / 360 * T);
+  const double rate_with = 2 / (rise / 360 * T) - 4 / ((fall + 11.5) / 360 * T);
+  EXPECT_NEAR(rvf["per_s_impact_apart"]["rising_minus_falling"].get<double>(), rate_apart, 1e-6);
+  EXPECT_NEAR(rvf["per_s_impact_as_falling"]["rising_minus_falling"].get<double>(), rate_with, 1e-6);
+  const bool all_falling = rate_apart < 0 && rate_with < 0;
+  EXPECT_EQ(rvf["under_every_definition"], all_falling ? "falling" : "depends_on_definition");
   EXPECT_TRUE(j["ci95"]["onsets_rising_per_cycle"].is_array());
   EXPECT_TRUE(j["ci95"]["onsets_falling_per_cycle"].is_array());
 }
