@@ -43,6 +43,8 @@ const std::vector<HeadlineQuantity>& headline_quantities() {
       direction(Wall::Right),
       flux(Wall::Left),
       flux(Wall::Right),
+      {wall_quantity(Wall::Left, "band_flux_down_per_cycle")},
+      {wall_quantity(Wall::Right, "band_flux_down_per_cycle")},
       {ws("net_tangential_N", "net side-wall drag (cycle-mean F_t)", "N", "net_tangential_N")},
       {ws("impulse_down_Ns", "downward impulse per cycle", "N s", "impulse_down_Ns")},
       {ws("impulse_up_Ns", "upward impulse per cycle", "N s", "impulse_up_Ns")},
@@ -50,8 +52,13 @@ const std::vector<HeadlineQuantity>& headline_quantities() {
       {ws("net_flight_N", "net drag: flight share", "N", "net_by_window/flight")},
       {ws("net_impact_N", "net drag: impact share", "N", "net_by_window/impact")},
       {ws("net_rest_N", "net drag: rest share", "N", "net_by_window/rest")},
-      {wc("onsets_rising_per_cycle", "wall-contact onsets while rising", "1/cycle")},
-      {wc("onsets_falling_per_cycle", "wall-contact onsets while falling", "1/cycle")},
+      {ws("net_fixed_impact_N", "net drag: impact share (fixed phase windows)", "N", "net_by_fixed_window/impact")},
+      {ws("net_fixed_rest_N", "net drag: rest share (fixed phase windows)", "N", "net_by_fixed_window/rest")},
+      {wc("onsets_rising_per_cycle", "wall-contact onsets while rising (flight)", "1/cycle")},
+      {wc("onsets_falling_per_cycle", "wall-contact onsets while falling (flight)", "1/cycle")},
+      {wc("onsets_impact_per_cycle", "wall-contact onsets at impact", "1/cycle")},
+      {wc("onsets_rising_per_s", "onset rate while rising (flight)", "1/s")},
+      {wc("onsets_falling_per_s", "onset rate while falling (flight)", "1/s")},
   };
   return q;
 }

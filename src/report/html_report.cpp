@@ -95,6 +95,8 @@ std::string html_report(const ReportContent& rc) {
   h += kStyle;
   h += "</style>\n</head>\n<body>\n<h1>shaker report</h1>\n";
   for (const auto& s : rc.summary) h += "<p>" + html_inline(s) + "</p>\n";
+  h += "<h2 id=\"answer\">Wall-band flow and side-wall drag</h2>\n<p>" + html_inline(rc.answer_note) + "</p>\n" +
+       html_table(rc.answer);
   h += "<p class=\"note\">" + html_inline(rc.plots_note) + "</p>\n";
   h += "<p>Sections: <a href=\"#configurations\">configurations</a> · <a href=\"#points\">scene points</a> · "
        "<a href=\"#contact-models\">contact-model table</a> · <a href=\"#claims\">claims</a>";

@@ -29,6 +29,7 @@ std::string markdown_report(const ReportContent& rc) {
   for (const auto& s : rc.summary) md += s + "\n\n";
   md += rc.plots_note + (rc.plots_drawn ? " The plots are in report.html; the data of every figure is in its CSV files." : "") + "\n\n";
 
+  md += "## Wall-band flow and side-wall drag\n\n" + rc.answer_note + "\n\n" + markdown_table(rc.answer);
   md += "## Configurations\n\n" + markdown_table(rc.configurations);
   md += "## Scene points\n\n" + markdown_table(rc.points);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "report/answer_table.h"
 #include "report/contact_model_table.h"
 #include "report/fig_displacement.h"
 #include "report/fig_phase.h"
@@ -103,14 +104,19 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
                               std::to_string(cs), std::to_string(runs)});
   }
 
+  AnswerTable answer = answer_table(rs);
+  rc.answer = answer.table;
+  rc.answer_note = answer.note;
+  files.push_back({"answer.csv", answer.csv});
+
   ContactModelTables cm = contact_model_tables(rs);
   rc.contact_model = cm.per_point;
   files.push_back({"contact_models.csv", cm.csv});
   rc.contact_model_note =
       "Per scene point and configuration: the value with its 95 % interval and the seeds and cycles behind it; for every "
       "configuration other than the paper's model, Δ = value − reference ± √(h² + h_ref²), ✱ when that interval excludes 0. "
-      "Directions: the convection direction at each wall (docs/observables.md §4), combined over seeds from the combined "
-      "J interval, with the per-seed tally.";
+      "Directions: the wall-band direction at each wall (docs/observables.md §4), combined over seeds from the combined "
+      "wall-band interval, with the per-seed tally.";
   if (rs.runs.empty()) rc.contact_model_note = "No finished runs.";
 
   rc.claims_defined = claims.file.found && !claims.file.rows.empty();

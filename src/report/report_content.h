@@ -20,6 +20,8 @@ struct ReportContent {
   std::vector<std::string> summary;  ///< paragraphs (Markdown inline: **bold**, `code`)
   std::string plots_note;
   bool plots_drawn = false;
+  Table answer;             ///< the first table: wall-band flow beside the side-wall drag
+  std::string answer_note;
   Table inputs, skipped, configurations, points;
   std::vector<Table> contact_model;
   std::string contact_model_note;

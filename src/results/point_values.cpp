@@ -86,6 +86,13 @@ std::string combined_direction(const ResultSet& rs, int config, int point, Wall 
   }
   if (dirs.empty()) return "n/a";
   if (dirs.size() == 1) return dirs[0];
+  // v2 records carry the wall band, whose combined interval decides; v1 records only J.
+  Combined band = combined(rs, config, point, wall_quantity(w, "band_dy_rel_over_d_per_cycle"));
+  if (band.has_interval()) {
+    if (band.hi < 0) return "down";
+    if (band.lo > 0) return "up";
+    return "none";
+  }
   Combined j = combined(rs, config, point, wall_quantity(w, "J_per_cycle"));
   if (j.above_zero()) return "down";
   if (j.below_zero()) return "up";

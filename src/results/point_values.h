@@ -39,8 +39,9 @@ const char* wall_name(Wall w);
 Quantity wall_quantity(Wall w, const std::string& key);
 
 /// The convection direction at a wall over the seeds: the record's direction for one seed; for
-/// several, that of the combined J interval (docs/observables.md §4 rule applied to the combined
-/// interval). "n/a" when no seed has a convection block.
+/// several, that of the combined wall-band interval (docs/observables.md §4 rule applied to the
+/// combined interval; records without a wall band: the combined J interval). "n/a" when no seed
+/// has a convection block.
 std::string combined_direction(const ResultSet& rs, int config, int point, Wall w);
 /// "down 2/3" style tally of the seeds' own directions.
 std::string direction_tally(const ResultSet& rs, int config, int point, Wall w);

@@ -240,6 +240,12 @@ ResultSet load_result_set(const std::vector<fs::path>& dirs, const fs::path& exc
       // Without a given restitution the point's e is the resolved one, which is backend-specific:
       // the paper model's run decides when there is one.
       SceneFacts& f = points[static_cast<std::size_t>(pit->second)].facts;
+      // The point's facts come from the first run whose spec parses (another backend's spec may
+      // name a model this build does not know).
+      if (!f.parsed) {
+        const SceneFacts g = scene_facts(source, r);
+        if (g.parsed) f = g;
+      }
       const bool paper = is_reference_configuration(run.backend, run.contact_model);
       if (!(f.restitution == f.restitution) || paper) {
         const SceneFacts g = scene_facts(source, r);

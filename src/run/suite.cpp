@@ -84,6 +84,14 @@ SuiteExperiment parse_experiment(const json& j, const std::string& path, const f
       if (!it.value().is_object()) throw SpecError(tp, "expected an object, got " + json_type_name(it.value()));
       JsonObject to(it.value(), tp);
       if (auto b = to.string("backend", {})) e.tier_backend[it.key()] = *b;
+      const json& sets = array_at(to, "sets", false);
+      for (std::size_t i = 0; i < sets.size(); ++i) {
+        const std::string p = to.path_of("sets") + "/" + std::to_string(i);
+        std::string s = string_at(sets[i], p);
+        if (s.find('=') == std::string::npos || s.front() == '=')
+          throw SpecError(p, "expected json.path=value, got \"" + s + "\"");
+        e.tier_sets[it.key()].push_back(s);
+      }
       to.finish();
     }
   }

@@ -39,6 +39,7 @@ struct SuiteExperiment {
   std::filesystem::path spec;
   bool allow_unstable = false;
   std::map<std::string, std::string> tier_backend;  ///< tier name -> backend its points are run on
+  std::map<std::string, std::vector<std::string>> tier_sets;  ///< tier name -> extra overrides (after the tier's)
 };
 
 struct Suite {

@@ -40,6 +40,7 @@ ExperimentRun plan(const SuiteExperiment& e, const SuiteTier& tier, const SuiteR
   r.spec = e.spec;
   r.out = out / e.name;
   r.sets = tier.sets;
+  if (auto it = e.tier_sets.find(tier.name); it != e.tier_sets.end()) r.sets.insert(r.sets.end(), it->second.begin(), it->second.end());
   r.sets.insert(r.sets.end(), o.sets.begin(), o.sets.end());
   r.backend = o.backend;
   if (r.backend.empty()) {

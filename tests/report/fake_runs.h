@@ -29,6 +29,14 @@ inline nlohmann::json small_spec() {
   })");
 }
 
+/// The Table 1 scene (docs/claims.md): W/d = 50, 1000 particles (nominal H/d = 20), f = 20 Hz, a/d = 1.
+inline nlohmann::json table1_spec() {
+  nlohmann::json s = small_spec();
+  s["particles"]["count"] = 1000;
+  s["container"]["width_over_d"] = 50;
+  return s;
+}
+
 /// [v - h, v + h]
 inline nlohmann::json ci(double v, double h) { return nlohmann::json::array({v - h, v + h}); }
 

@@ -149,6 +149,7 @@ TEST(Report, RunsShorterThanTwoHundredCyclesGiveNumbersButNoVerdict) {
   // downward, yet with 4 measured cycles the claim is inconclusive and says why.
   test::TempDir dir;
   fx::FakeRun quick;
+  quick.spec = fx::table1_spec();
   quick.cycles = 4;
   quick.write(dir / "runs" / "quick");
   write_claims(dir / "claims.md", {{"drag_down", "`wall_shear.net_tangential_N` interval entirely < 0", "interval half-width ≤ 50 % of |value|"}});
@@ -188,13 +189,20 @@ TEST(Report, CountAndBedDepthSpellingsOfOneBedAreOneScenePoint) {
 
 TEST(Report, ClaimVerdictsFollowTheDragRule) {
   test::TempDir dir;
-  fx::FakeRun paper;  // net -3e-4 ± 5e-5: reproduced
+  fx::FakeRun paper;  // net -3e-4 ± 5e-5 at the Table 1 scene: reproduced
+  paper.spec = fx::table1_spec();
   paper.write(dir / "runs" / "paper");
+  fx::FakeRun elsewhere = paper;  // the same model at another scene, drag upward: an extension only
+  elsewhere.spec = fx::small_spec();
+  elsewhere.net = 3e-4;
+  elsewhere.write(dir / "runs" / "paper_w15");
   fx::FakeRun up;  // upward drag: not reproduced
+  up.spec = fx::table1_spec();
   up.model = "hertz_mindlin";
   up.net = 3e-4;
   up.write(dir / "runs" / "hertz");
-  fx::FakeRun zero;  // interval contains 0 (and is wider than 50 % of |value|): inconclusive
+  fx::FakeRun zero;  // interval contains 0: inconclusive
+  zero.spec = fx::table1_spec();
   zero.backend = "box2d";
   zero.model = "box2d_rigid_impulse";
   zero.net = -1e-5;
@@ -218,31 +226,44 @@ TEST(Report, ClaimVerdictsFollowTheDragRule) {
   EXPECT_NE(line.find("50 % of \\|value\\|"), std::string::npos) << "pipes inside a cell survive: " << line;
   const auto jz = md.substr(md.find("| j_zero_frictionless_wall |"));
   EXPECT_NE(jz.substr(0, jz.find('\n')).find("**no data**"), std::string::npos);
+  // The off-scene run is listed as an extension with its own verdict and does not decide the claim.
+  auto items = read_csv(dir / "report" / "claims.csv");
+  Row ext = find_row(items, {{"claim", "drag_down"}, {"configuration", "native/paper_linear"}, {"scope", "extension"}});
+  ASSERT_FALSE(ext.empty());
+  EXPECT_EQ(ext["verdict"], "not reproduced");
+  Row named = find_row(items, {{"claim", "drag_down"}, {"configuration", "native/paper_linear"}, {"scope", "named scene"}});
+  EXPECT_EQ(named["verdict"], "reproduced");
   const auto mu = md.substr(md.find("| made_up |"));
   EXPECT_NE(mu.substr(0, mu.find('\n')).find("**no evaluator**"), std::string::npos);
-  auto items = read_csv(dir / "report" / "claims.csv");
   Row up_item = find_row(items, {{"claim", "drag_down"}, {"configuration", "native/hertz_mindlin"}});
   EXPECT_EQ(up_item["verdict"], "not reproduced");
 }
 
-TEST(Report, FrictionlessWallClaimUsesTheBaselineJAsResolution) {
+TEST(Report, FrictionlessWallClaimReadsTheWallBandDirection) {
   test::TempDir dir;
-  fx::FakeRun base;  // μ_pw = 1: J = 0.3
+  fx::FakeRun base;  // μ_pw = 1
+  base.spec = fx::table1_spec();
   base.write(dir / "runs" / "mu1");
-  fx::FakeRun smooth;
+  fx::FakeRun smooth = base;
   smooth.spec["materials"]["particle_wall"]["mu"] = 0.0;
   smooth.direction = "none";
-  smooth.J = 0.01;
-  smooth.J_half = 0.03;  // contains 0, half-width 0.03 <= 20 % of 0.3
   smooth.write(dir / "runs" / "mu0");
-  write_claims(dir / "claims.md", {{"j_zero_frictionless_wall", "directions none and J contains 0", "J ± 20 % of the baseline J"}});
+  write_claims(dir / "claims.md", {{"j_zero_frictionless_wall", "wall-band direction none", "J ± 20 % of the baseline J"}});
   fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "claims.md").string());
   auto r = report(dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   auto items = read_csv(dir / "report" / "claims.csv");
   Row jz = find_row(items, {{"claim", "j_zero_frictionless_wall"}});
   EXPECT_EQ(jz["verdict"], "reproduced") << jz["note"];
+  EXPECT_EQ(jz["scope"], "named scene");
   EXPECT_EQ(jz["point"], "P1");  // μ_pw = 0 sorts first
+  // A wall flow at μ_pw = 0 refutes the claim.
+  smooth.direction = "down";
+  smooth.write(dir / "runs" / "mu0");
+  r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  items = read_csv(dir / "report" / "claims.csv");
+  EXPECT_EQ(find_row(items, {{"claim", "j_zero_frictionless_wall"}})["verdict"], "not reproduced");
 }
 
 TEST(Report, SmallAlphaWidthClaimNeedsTheDoublingPair) {
@@ -300,7 +321,7 @@ TEST(Report, NullsAndInapplicableBlocksRenderAsNotAvailable) {
   EXPECT_NE(md.find("| net side-wall drag (cycle-mean F_t) [N] | n/a; 0 seeds, 0 cycles |"), std::string::npos) << md;
   EXPECT_NE(md.find("| direction at the left wall | n/a;"), std::string::npos);
   EXPECT_NE(md.find("2.5e-05 [n/a]"), std::string::npos);  // value without interval
-  EXPECT_NE(md.find("| wall-contact onsets while rising [1/cycle] | n/a;"), std::string::npos);
+  EXPECT_NE(md.find("| wall-contact onsets while rising (flight) [1/cycle] | n/a;"), std::string::npos);
   auto line = md.substr(md.find("| drag_down |"));
   EXPECT_NE(line.substr(0, line.find('\n')).find("**no data**"), std::string::npos);
   EXPECT_NE(md.find("no runs for this figure (no displacement_field"), std::string::npos);

@@ -1,5 +1,5 @@
 // Reading docs/claims.md and the small pieces of the verdict logic: the claims table parser (pipes
-// inside cells), resolutions, bands, Spearman's ρ and the seed-combination rule.
+// inside cells), resolutions, bands, the interval rules, the weighted slope and the seed-combination rule.
 
 #include <cmath>
 #include <map>
@@ -8,6 +8,7 @@
 
 #include "study/claims/claim_evaluators.h"
 #include "study/claims/claims.h"
+#include "study/claims/claim_rules.h"
 #include "results/combined.h"
 #include "support/test_support.h"
 
@@ -59,11 +60,46 @@ TEST(ReportClaims, ResolutionsAndBandsAreReadFromTheText) {
   EXPECT_FALSE(parse_band("no band", c, h));
 }
 
-TEST(ReportClaims, SpearmanRanksWithTies) {
-  EXPECT_DOUBLE_EQ(spearman({1, 2, 3, 4}, {10, 20, 30, 100}), 1.0);
-  EXPECT_DOUBLE_EQ(spearman({1, 2, 3}, {3, 2, 1}), -1.0);
-  EXPECT_NEAR(spearman({1, 2, 3, 4}, {1, 1, 2, 2}), 0.894427, 1e-6);
-  EXPECT_TRUE(std::isnan(spearman({1, 2, 3}, {5, 5, 5})));
+TEST(ReportClaims, WeightedSlopeHasTheClosedFormOfItsPointUncertainties) {
+  // Three points on y = 2 x + 1 with 95 % half-widths 1.96 (se = 1): slope 2, se = 1/sqrt(sum (x - mean)^2) = 1/sqrt(2).
+  auto pt = [](double v, double h) {
+    Combined c;
+    c.value = v, c.lo = v - h, c.hi = v + h, c.seeds = 1, c.cycles = 200;
+    return c;
+  };
+  std::string note;
+  Combined s = weighted_slope({0, 1, 2}, {pt(1, 1.96), pt(3, 1.96), pt(5, 1.96)}, note);
+  EXPECT_NEAR(s.value, 2, 1e-12);
+  EXPECT_NEAR(s.hi - s.value, 1.96 / std::sqrt(2.0), 1e-12);
+  EXPECT_EQ(s.seeds, 3);
+  // A point four times as precise pulls the fit: weights 1, 16, 1 leave the slope of the outer pair.
+  s = weighted_slope({0, 1, 2}, {pt(0, 1.96), pt(10, 0.49), pt(2, 1.96)}, note);
+  EXPECT_NEAR(s.value, 1, 1e-12);
+  // Intervals wider than the differences give an interval that contains 0: no trend is claimed.
+  s = weighted_slope({0.6, 0.8, 1.0}, {pt(0.70, 0.2), pt(0.66, 0.2), pt(0.64, 0.2)}, note);
+  std::string rn;
+  EXPECT_EQ(side_rule(s, 0, -1, rn), Verdict::Inconclusive) << rn;
+  // Too few points with an interval: undefined.
+  s = weighted_slope({0, 1}, {pt(1, 1), Combined{}}, note);
+  EXPECT_FALSE(s.defined());
+}
+
+TEST(ReportClaims, IntervalRulesDecideWheneverTheIntervalClearsTheBand) {
+  auto iv = [](double lo, double hi) {
+    Combined c;
+    c.value = 0.5 * (lo + hi), c.lo = lo, c.hi = hi;
+    return c;
+  };
+  std::string note;
+  // Wholly outside the band, however wide: not reproduced.
+  EXPECT_EQ(band_rule(iv(0.62, 0.77), 0.86, 0.05, note), Verdict::NotReproduced);
+  EXPECT_EQ(band_rule(iv(0.83, 0.89), 0.86, 0.05, note), Verdict::Reproduced);
+  EXPECT_EQ(band_rule(iv(0.75, 0.85), 0.86, 0.05, note), Verdict::Inconclusive);
+  // A ratio wholly above 1 is reproduced whatever its width; one straddling 1 is not decided.
+  EXPECT_EQ(side_rule(iv(2.0, 9.0), 1, +1, note), Verdict::Reproduced);
+  EXPECT_EQ(side_rule(iv(0.2, 0.9), 1, +1, note), Verdict::NotReproduced);
+  EXPECT_EQ(side_rule(iv(0.9, 1.2), 1, +1, note), Verdict::Inconclusive);
+  EXPECT_EQ(side_rule(iv(-3, -1), 0, -1, note), Verdict::Reproduced);
 }
 
 TEST(ReportSeeds, CombinationTakesTheLargerOfWithinAndBetweenSeedSpread) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 #include "results/format.h"
@@ -14,7 +15,6 @@ namespace shaker::report {
 
 // ---- w_constant_small_alpha: for α <= 0.2, w/d within 10 ± 3, and |w(2W) - w(W)| / w(W) < 0.2.
 ClaimResult w_constant_small_alpha(ClaimContext& ctx) {
-  const Resolution res = parse_resolution(ctx.row.resolution, 1.5, false);
   double c = 10, h = 3;
   parse_band(ctx.row.rule, c, h);
   const double alpha_max = 0.2 + 1e-9;
@@ -26,7 +26,7 @@ ClaimResult w_constant_small_alpha(ClaimContext& ctx) {
       Combined v = cell_quantity(ctx.rs, ctx.config, p, w, "w_over_d");
       if (!v.defined()) continue;
       std::string note;
-      V verdict = band_rule(v, c, h, tolerance(res, v.value), note);
+      V verdict = band_rule(v, c, h, note);
       part1.push_back(item(ctx, p, std::string("w/d ") + wall_name(w), v, verdict, note));
     }
   }
@@ -49,10 +49,7 @@ ClaimResult w_constant_small_alpha(ClaimContext& ctx) {
         rel.lo = d.has_interval() ? rel.value - d.half() / std::abs(a.y.value) : kNaN;
         rel.hi = d.has_interval() ? rel.value + d.half() / std::abs(a.y.value) : kNaN;
         std::string note;
-        V verdict;
-        if (!(a.y.half() <= res.value) || !(b.y.half() <= res.value))
-          verdict = V::Inconclusive, note = "a w interval is wider than ±" + fmt(res.value) + " d";
-        else verdict = equal_within(rel, 0.2, note);
+        const V verdict = equal_within(rel, 0.2, note);
         part2.push_back(item(ctx, b.point, "(w(2W) - w(W))/w(W) vs " + ctx.rs.points[static_cast<std::size_t>(a.point)].name,
                              rel, verdict, note));
       }
@@ -76,9 +73,8 @@ ClaimResult w_constant_small_alpha(ClaimContext& ctx) {
   return r;
 }
 
-// ---- w_linear_large_alpha: slope of w against W over >= 3 widths at α > 0.2: interval > 0.
+// ---- w_linear_large_alpha: weighted slope of w against W over >= 3 widths at α > 0.2: interval > 0.
 ClaimResult w_linear_large_alpha(ClaimContext& ctx) {
-  const Resolution res = parse_resolution(ctx.row.resolution, 1.5, false);
   std::vector<ClaimItem> items;
   // Fixed-depth width sweeps (the paper's α > 0.2 series), at least three widths with α > 0.2.
   auto series = sweep_series(
@@ -86,138 +82,82 @@ ClaimResult w_linear_large_alpha(ClaimContext& ctx) {
       [&](int cc, int p) { return cell_quantity_wall_mean(ctx.rs, cc, p, "w_over_d"); }, 3);
   for (const auto& s : series) {
     if (s.config != ctx.config) continue;
-    std::vector<double> x, y, h;
-    bool wide = false;
-    int seeds = 0;
-    double cycles = 0;
+    std::vector<double> x;
+    std::vector<Combined> y;
     for (const auto& p : s.points)
-      if (p.y.defined() && convecting_regime(facts(ctx, p.point))) {
-        x.push_back(p.x);
-        y.push_back(p.y.value);
-        h.push_back(p.y.has_interval() ? p.y.half() : kNaN);
-        wide = wide || !(p.y.half() <= res.value);
-        seeds += p.y.seeds;
-        cycles += p.y.cycles;
-      }
+      if (p.y.defined() && convecting_regime(facts(ctx, p.point))) x.push_back(p.x), y.push_back(p.y);
     if (x.size() < 3) continue;
-    const double n = static_cast<double>(x.size());
-    const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
-    double sxx = 0, sxy = 0, vk = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      sxx += (x[i] - mx) * (x[i] - mx);
-      sxy += (x[i] - mx) * (y[i] - my);
-    }
-    const double slope = sxy / sxx;
-    double rss = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const double r = y[i] - my - slope * (x[i] - mx);
-      rss += r * r;
-      const double sd = h[i] / 1.96;  // per-point standard error from its 95 % half-width
-      vk += (x[i] - mx) * (x[i] - mx) * sd * sd;
-    }
-    // The larger of the interval from the points' own intervals and that from the scatter about the line.
-    const double half = std::max(1.96 * std::sqrt(vk) / sxx, t975(static_cast<int>(n) - 2) * std::sqrt(rss / (n - 2) / sxx));
-    Combined v;
-    v.value = slope;
-    v.lo = slope - half;
-    v.hi = slope + half;
-    v.seeds = seeds;
-    v.cycles = cycles;
     std::string note;
-    V verdict;
-    if (!std::isfinite(half)) verdict = V::Inconclusive, note = "no interval";
-    else if (wide) verdict = V::Inconclusive, note = "a w interval is wider than ±" + fmt(res.value) + " d";
-    else if (v.lo > 0) verdict = V::Reproduced;
-    else if (v.hi <= 0) verdict = V::NotReproduced, note = "slope ≤ 0";
-    else verdict = V::Inconclusive, note = "slope interval contains 0";
-    items.push_back(item(ctx, -1, "slope d(w/d)/d(W/d) " + s.label + " over " + std::to_string(x.size()) + " widths", v, verdict, note));
+    const Combined v = weighted_slope(x, y, note);
+    std::string rule_note;
+    const V verdict = side_rule(v, 0, +1, rule_note);
+    items.push_back(item(ctx, -1, "slope d(w/d)/d(W/d) " + s.label, v, verdict, note + (rule_note.empty() ? "" : "; " + rule_note)));
   }
   ctx.items.insert(ctx.items.end(), items.begin(), items.end());
   return aggregate(items, "width series at α > 0.2 with a cell at ≥ 3 widths");
 }
 
-// ---- h_fraction: h_over_H within 0.86 ± 0.05 (each wall with a cell), interval no wider than 0.05.
+// ---- h_fraction: at the Table 1 scene, h_over_H (each wall) wholly within 0.86 ± 0.05 -> reproduced,
+// wholly outside -> not reproduced.
 ClaimResult h_fraction(ClaimContext& ctx) {
-  const Resolution res = parse_resolution(ctx.row.resolution, 0.05, false);
   double c = 0.86, h = 0.05;
   parse_band(ctx.row.rule, c, h);
   std::vector<ClaimItem> items;
+  std::vector<bool> named;
   for (int p : points_of(ctx)) {
     if (!convecting_regime(facts(ctx, p))) continue;
     for (Wall w : {Wall::Left, Wall::Right}) {
       Combined v = cell_quantity(ctx.rs, ctx.config, p, w, "h_over_H");
       if (!v.defined()) continue;
       std::string note;
-      V verdict = band_rule(v, c, h, tolerance(res, v.value), note);
+      const V verdict = band_rule(v, c, h, note);
       items.push_back(item(ctx, p, std::string("h/H ") + wall_name(w), v, verdict, note));
+      named.push_back(table1_scene(facts(ctx, p)));
     }
   }
-  ctx.items.insert(ctx.items.end(), items.begin(), items.end());
-  return aggregate(items, "walls with a cell (Γ > 1, μ_pw > 0)");
+  return judge_named(ctx, items, named, "walls of the Table 1 scene");
 }
 
 namespace {
 
-/// A monotonic trend along a sweep: Spearman ρ ≥ `rho` (sign +1) or ≤ −`rho` (sign −1) -> reproduced,
-/// the opposite sign (or 0) -> not reproduced; a point's interval wider than the resolution -> inconclusive.
+/// A trend along a sweep: the weighted slope's interval on the side of `sign` -> reproduced, on the
+/// other side -> not reproduced, containing 0 -> inconclusive.
+/// A series is the claim's named one when `named` holds at every point (default: every series).
 ClaimResult trend(ClaimContext& ctx, const std::vector<std::string>& fields, const PointNumber& x, const PointReading& y,
-                  int sign, const Resolution& res, const std::string& what, const std::string& axis) {
-  const double rho_min = 0.8;
+                  int sign, const std::string& what, const std::string& axis,
+                  const std::function<bool(const SceneFacts&)>& named = nullptr) {
   std::vector<ClaimItem> items;
+  std::vector<bool> is_named;
   for (const auto& s : sweep_series(ctx.rs, fields, x, y, 3)) {
     if (s.config != ctx.config) continue;
-    std::vector<double> xs, ys;
-    double ymax = 0;
+    std::vector<double> xs;
+    std::vector<Combined> ys;
+    bool all_named = true;
     for (const auto& p : s.points)
-      if (p.y.defined()) ymax = std::max(ymax, std::abs(p.y.value));
-    bool wide = false;
-    Combined v;
-    for (const auto& p : s.points) {
-      if (!p.y.defined()) continue;
-      xs.push_back(p.x);
-      ys.push_back(p.y.value);
-      wide = wide || !(p.y.half() <= tolerance(res, ymax));
-      v.seeds += p.y.seeds;
-      v.cycles += p.y.cycles;
-    }
+      if (p.y.defined()) xs.push_back(p.x), ys.push_back(p.y), all_named = all_named && (!named || named(facts(ctx, p.point)));
     if (xs.size() < 3) continue;
-    v.value = spearman(xs, ys);
-    std::string note = "Spearman ρ over " + std::to_string(xs.size()) + " points";
-    V verdict;
-    if (!std::isfinite(v.value)) verdict = V::Inconclusive, note += "; no spread";
-    else if (sign * v.value <= 0) verdict = V::NotReproduced;
-    else if (wide) verdict = V::Inconclusive, note += "; an interval is wider than the resolution " + res_text(res);
-    else if (sign * v.value >= rho_min) verdict = V::Reproduced;
-    else verdict = V::Inconclusive, note += "; |ρ| < " + fmt(rho_min);
-    items.push_back(item(ctx, -1, "ρ(" + axis + ", " + what + ") " + s.label, v, verdict, note));
+    std::string note;
+    const Combined v = weighted_slope(xs, ys, note);
+    std::string rule_note;
+    const V verdict = side_rule(v, 0, sign, rule_note);
+    items.push_back(item(ctx, -1, "slope d(" + what + ")/d(" + axis + ") " + s.label, v, verdict,
+                         note + (rule_note.empty() ? "" : "; " + rule_note)));
+    is_named.push_back(all_named);
   }
-  ctx.items.insert(ctx.items.end(), items.begin(), items.end());
-  return aggregate(items, "sweeps with ≥ 3 defined points");
+  return judge_named(ctx, items, is_named, "named sweeps with ≥ 3 defined points");
 }
+
+/// The amplitude claims' named sweep: the paper's f = 20 Hz.
+bool at_20_hz(const SceneFacts& f) { return std::abs(f.frequency_hz - 20) < 1e-6; }
 
 }  // namespace
 
 ClaimResult j_falls_with_mu_pw(ClaimContext& ctx) {
   return trend(ctx, wall_friction_fields(), [&](int, int p) { return facts(ctx, p).mu_pw; },
-               [&](int c, int p) { return wall_mean(ctx.rs, c, p, "J_per_cycle"); }, +1,
-               parse_resolution(ctx.row.resolution, 0.2, true), "J", "μ_pw");
+               [&](int c, int p) { return wall_mean(ctx.rs, c, p, "J_per_cycle"); }, +1, "J", "μ_pw");
 }
 
 namespace {
-
-/// Several trends (e.g. against a/d and against a ω) decided together.
-ClaimResult both(const ClaimResult& a, const ClaimResult& b, const std::string& na, const std::string& nb) {
-  ClaimResult r;
-  if (a.verdict == V::NoData && b.verdict == V::NoData) return a;
-  if (a.verdict == V::NoData) r.verdict = b.verdict;
-  else if (b.verdict == V::NoData) r.verdict = a.verdict;
-  else if (a.verdict == b.verdict) r.verdict = a.verdict;
-  else if (a.verdict == V::NotReproduced || b.verdict == V::NotReproduced) r.verdict = V::NotReproduced;
-  else r.verdict = V::Inconclusive;
-  r.detail = na + ": " + verdict_text(a.verdict) + (a.detail.empty() ? "" : " (" + a.detail + ")") + "; " + nb + ": " +
-             verdict_text(b.verdict) + (b.detail.empty() ? "" : " (" + b.detail + ")");
-  return r;
-}
 
 /// The x of an amplitude trend: the paper's trends are for frictional walls, so μ_pw = 0 points
 /// (no convection at any amplitude) are left out.
@@ -227,20 +167,15 @@ PointNumber frictional(const ClaimContext& ctx, double SceneFacts::*x) {
 
 }  // namespace
 
+// The amplitude trends are judged along the f = 20 Hz amplitude sweep (docs/claims.md).
 ClaimResult h_falls_with_amplitude(ClaimContext& ctx) {
-  const Resolution res = parse_resolution(ctx.row.resolution, 0.05, false);
   auto y = [&](int c, int p) { return cell_quantity_wall_mean(ctx.rs, c, p, "h_over_H"); };
-  ClaimResult a = trend(ctx, amplitude_fields(), frictional(ctx, &SceneFacts::a_over_d), y, -1, res, "h/H", "a/d");
-  ClaimResult b = trend(ctx, amplitude_frequency_fields(), frictional(ctx, &SceneFacts::a_omega_m_s), y, -1, res, "h/H", "aω");
-  return both(a, b, "vs a/d", "vs aω");
+  return trend(ctx, amplitude_fields(), frictional(ctx, &SceneFacts::a_over_d), y, -1, "h/H", "a/d", at_20_hz);
 }
 
 ClaimResult j_rises_with_amplitude(ClaimContext& ctx) {
-  const Resolution res = parse_resolution(ctx.row.resolution, 0.2, true);
   auto y = [&](int c, int p) { return wall_mean(ctx.rs, c, p, "J_per_cycle"); };
-  ClaimResult a = trend(ctx, amplitude_fields(), frictional(ctx, &SceneFacts::a_over_d), y, +1, res, "J", "a/d");
-  ClaimResult b = trend(ctx, amplitude_frequency_fields(), frictional(ctx, &SceneFacts::a_omega_m_s), y, +1, res, "J", "aω");
-  return both(a, b, "vs a/d", "vs aω");
+  return trend(ctx, amplitude_fields(), frictional(ctx, &SceneFacts::a_over_d), y, +1, "J", "a/d", at_20_hz);
 }
 
 // ---- w_h_insensitive_to_mu: along friction sweeps, every point with μ_pw > 0 has w and h within
@@ -269,9 +204,8 @@ ClaimResult w_h_insensitive_to_mu(ClaimContext& ctx) {
   return aggregate(items, "comparisons with the μ = 1 point");
 }
 
-// ---- w_rises_with_restitution: w(e = 0.8) within 7 ± 1.5 d and w(0.98) - w(0.8) interval > 0.
+// ---- w_rises_with_restitution: w(e = 0.8) within 7 ± 1.5 d and Δw = w(0.98) - w(0.8) within 3 ± 1.5 d.
 ClaimResult w_rises_with_restitution(ClaimContext& ctx) {
-  const Resolution res = parse_resolution(ctx.row.resolution, 1.5, false);
   double c = 7, h = 1.5;
   parse_band(ctx.row.rule, c, h);
   std::vector<ClaimItem> items;
@@ -287,15 +221,12 @@ ClaimResult w_rises_with_restitution(ClaimContext& ctx) {
     }
     if (!lo || !lo->y.defined()) continue;
     std::string note;
-    V verdict = band_rule(lo->y, c, h, res.value, note);
+    V verdict = band_rule(lo->y, c, h, note);
     items.push_back(item(ctx, lo->point, "w/d at e = 0.8", lo->y, verdict, note));
     if (!hi || !hi->y.defined()) continue;
     Combined d = difference(hi->y, lo->y);
     note.clear();
-    if (!(hi->y.half() <= res.value)) verdict = V::Inconclusive, note = "w(0.98) interval wider than ±" + fmt(res.value) + " d";
-    else if (d.above_zero()) verdict = V::Reproduced;
-    else if (d.below_zero()) verdict = V::NotReproduced, note = "w falls";
-    else verdict = V::Inconclusive, note = "difference interval contains 0";
+    verdict = band_rule(d, 3, 1.5, note);
     items.push_back(item(ctx, hi->point, "w(0.98) - w(0.8) [d]", d, verdict, note));
   }
   ctx.items.insert(ctx.items.end(), items.begin(), items.end());

@@ -32,33 +32,6 @@ bool parse_band(const std::string& rule, double& centre, double& half) {
   return true;
 }
 
-double spearman(const std::vector<double>& x, const std::vector<double>& y) {
-  const std::size_t n = x.size();
-  if (n < 2 || y.size() != n) return kNaN;
-  auto ranks = [n](const std::vector<double>& v) {
-    std::vector<std::size_t> idx(n);
-    std::iota(idx.begin(), idx.end(), 0);
-    std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
-    std::vector<double> r(n);
-    for (std::size_t i = 0; i < n;) {
-      std::size_t j = i;
-      while (j + 1 < n && v[idx[j + 1]] == v[idx[i]]) ++j;
-      for (std::size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * static_cast<double>(i + j) + 1;
-      i = j + 1;
-    }
-    return r;
-  };
-  auto rx = ranks(x), ry = ranks(y);
-  const double m = 0.5 * static_cast<double>(n + 1);
-  double sxy = 0, sxx = 0, syy = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    sxy += (rx[i] - m) * (ry[i] - m);
-    sxx += (rx[i] - m) * (rx[i] - m);
-    syy += (ry[i] - m) * (ry[i] - m);
-  }
-  return sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : kNaN;
-}
-
 ClaimResult aggregate(const std::vector<ClaimItem>& items, const std::string& what) {
   ClaimResult r;
   int n = 0, rep = 0, no = 0, inc = 0;

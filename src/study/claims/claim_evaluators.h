@@ -36,9 +36,6 @@ Resolution parse_resolution(const std::string& text, double default_value, bool 
 /// "within X ± Y" in a rule: the band [X - Y, X + Y]; false when absent.
 bool parse_band(const std::string& rule, double& centre, double& half);
 
-/// Spearman rank correlation (ties get mean ranks); NaN for fewer than 2 points or no spread.
-double spearman(const std::vector<double>& x, const std::vector<double>& y);
-
 /// Summary of elementary verdicts: all reproduced -> reproduced, all not -> not reproduced, none ->
 /// no data, any mixture -> inconclusive; the detail counts them (and shows the value of a single one).
 ClaimResult aggregate(const std::vector<ClaimItem>& items, const std::string& what);

@@ -29,13 +29,66 @@ ClaimItem item(const ClaimContext& ctx, int point, const std::string& what, cons
   return i;
 }
 
-/// Value within the band [c - h, c + h] with an interval no wider than `res` (absolute).
-V band_rule(const Combined& v, double c, double h, double res, std::string& note) {
+bool table1_scene(const SceneFacts& f) {
+  auto near = [](double v, double t, double tol) { return std::abs(v - t) <= tol; };
+  return near(f.W_over_d, 50, 0.5) && near(f.H_nominal_over_d, 20, 0.5) && near(f.frequency_hz, 20, 1e-6) &&
+         near(f.a_over_d, 1, 1e-6) && f.mu_pw == 1 && f.mu_pp == 1;
+}
+
+V band_rule(const Combined& v, double c, double h, std::string& note) {
   if (!v.has_interval()) return note = "no interval", V::Inconclusive;
-  if (v.half() > res) return note = "interval half-width " + fmt(v.half()) + " > resolution " + fmt(res), V::Inconclusive;
   if (v.lo >= c - h && v.hi <= c + h) return V::Reproduced;
   if (v.hi < c - h || v.lo > c + h) return note = "interval outside " + fmt(c) + " ± " + fmt(h), V::NotReproduced;
   return note = "interval straddles the edge of " + fmt(c) + " ± " + fmt(h), V::Inconclusive;
+}
+
+V side_rule(const Combined& v, double boundary, int sign, std::string& note) {
+  if (!v.has_interval()) return note = "no interval", V::Inconclusive;
+  const double lo = sign > 0 ? v.lo : -v.hi, hi = sign > 0 ? v.hi : -v.lo, b = sign * boundary;
+  if (lo > b) return V::Reproduced;
+  if (hi < b) return note = "interval wholly on the other side of " + fmt(boundary), V::NotReproduced;
+  return note = "interval contains " + fmt(boundary), V::Inconclusive;
+}
+
+Combined weighted_slope(const std::vector<double>& x, const std::vector<Combined>& y, std::string& note) {
+  std::vector<double> xs, ys, ws;
+  Combined out;
+  for (std::size_t i = 0; i < x.size() && i < y.size(); ++i) {
+    if (!std::isfinite(x[i]) || !y[i].has_interval() || !(y[i].half() > 0)) continue;
+    const double se = y[i].half() / 1.96;
+    xs.push_back(x[i]), ys.push_back(y[i].value), ws.push_back(1 / (se * se));
+    out.seeds += y[i].seeds, out.cycles += y[i].cycles;
+  }
+  note = std::to_string(xs.size()) + " points";
+  if (xs.size() < 2) return note += ", too few with an interval", out;
+  double sw = 0, sx = 0, sy = 0;
+  for (std::size_t i = 0; i < xs.size(); ++i) sw += ws[i], sx += ws[i] * xs[i], sy += ws[i] * ys[i];
+  const double mx = sx / sw, my = sy / sw;
+  double sxx = 0, sxy = 0;
+  for (std::size_t i = 0; i < xs.size(); ++i) sxx += ws[i] * (xs[i] - mx) * (xs[i] - mx), sxy += ws[i] * (xs[i] - mx) * (ys[i] - my);
+  if (!(sxx > 0)) return note += ", no spread in x", out;
+  out.value = sxy / sxx;
+  const double half = 1.96 / std::sqrt(sxx);
+  out.lo = out.value - half, out.hi = out.value + half;
+  double chi2 = 0;
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const double r = ys[i] - my - out.value * (xs[i] - mx);
+    chi2 += ws[i] * r * r;
+  }
+  note += ", weighted slope; χ²/dof = " + (xs.size() > 2 ? fmt(chi2 / static_cast<double>(xs.size() - 2)) : std::string("n/a"));
+  return out;
+}
+
+ClaimResult judge_named(ClaimContext& ctx, std::vector<ClaimItem> items, const std::vector<bool>& named,
+                        const std::string& what) {
+  std::vector<ClaimItem> deciding;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    items[i].extension = i < named.size() && !named[i];
+    if (items[i].extension) items[i].note = "extension" + std::string(items[i].note.empty() ? "" : "; ") + items[i].note;
+    else deciding.push_back(items[i]);
+  }
+  ctx.items.insert(ctx.items.end(), items.begin(), items.end());
+  return aggregate(deciding, what);
 }
 
 /// |a - b| within `tol`, from the difference's interval.

@@ -22,8 +22,21 @@ double tolerance(const Resolution& r, double reference);
 std::string res_text(const Resolution& r);
 ClaimItem item(const ClaimContext& ctx, int point, const std::string& what, const Combined& v, V verdict,
                std::string note = "");
-/// Value within the band [c - h, c + h] with an interval no wider than `res` (absolute).
-V band_rule(const Combined& v, double c, double h, double res, std::string& note);
+/// The Table 1 scene (docs/claims.md): W/d = 50, nominal H/d = 20, f = 20 Hz, a/d = 1,
+/// μ_pw = μ_pp = 1, whatever the contact model.
+bool table1_scene(const SceneFacts& f);
+/// Interval wholly inside [c - h, c + h] -> reproduced, wholly outside -> not reproduced, else inconclusive.
+V band_rule(const Combined& v, double c, double h, std::string& note);
+/// Interval wholly on the claimed side of `boundary` (sign +1: above, -1: below) -> reproduced,
+/// wholly on the other side -> not reproduced, containing it -> inconclusive.
+V side_rule(const Combined& v, double boundary, int sign, std::string& note);
+/// Weighted least-squares slope of y on x (weights 1/se^2 from the points' 95 % intervals) with its
+/// 95 % interval from those uncertainties (normal quantile). Points without an interval are skipped.
+Combined weighted_slope(const std::vector<double>& x, const std::vector<Combined>& y, std::string& note);
+/// Pushes the items into ctx.items, marking those for which `named` is false as extensions, and
+/// decides the claim from the named ones alone.
+ClaimResult judge_named(ClaimContext& ctx, std::vector<ClaimItem> items, const std::vector<bool>& named,
+                        const std::string& what);
 /// |a - b| within `tol`, from the difference's interval.
 V equal_within(const Combined& d, double tol, std::string& note);
 /// The scene points the configuration has runs at.

@@ -195,10 +195,10 @@ Table claims_table(const ResultSet& rs, const ClaimVerdicts& v) {
 }
 
 std::string claims_csv(const ClaimVerdicts& v) {
-  Csv csv({"claim", "configuration", "point", "item", "value", "lo", "hi", "seeds", "cycles", "verdict", "note"});
+  Csv csv({"claim", "configuration", "point", "item", "value", "lo", "hi", "seeds", "cycles", "verdict", "scope", "note"});
   for (const auto& i : v.items) {
     csv.row({i.claim, i.config, i.point, i.item, csv_num(i.value.value), csv_num(i.value.lo), csv_num(i.value.hi), std::to_string(i.value.seeds),
-             csv_num(i.value.cycles), verdict_text(i.verdict), i.note});
+             csv_num(i.value.cycles), verdict_text(i.verdict), i.extension ? "extension" : "named scene", i.note});
   }
   return csv.str();
 }

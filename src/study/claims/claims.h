@@ -46,6 +46,7 @@ struct ClaimItem {
   Combined value;
   Verdict verdict = Verdict::NoData;
   std::string note;
+  bool extension = false;  ///< a point other than the claim's named scene: reported, not deciding
 };
 
 struct ClaimResult {

@@ -12,131 +12,110 @@
 
 namespace shaker::report {
 
-// ---- drag_down: net_tangential_N entirely < 0 -> reproduced, entirely > 0 -> not; half-width <= 50 % |value|.
+// ---- drag_down: at the Table 1 scene, net_tangential_N wholly < 0 -> reproduced, wholly > 0 -> not.
 ClaimResult drag_down(ClaimContext& ctx) {
-  const Resolution res = parse_resolution(ctx.row.resolution, 0.5, true);
   std::vector<ClaimItem> items;
+  std::vector<bool> named;
   for (int p : points_of(ctx)) {
     if (!convecting_regime(facts(ctx, p))) continue;
     Combined v = combined(ctx.rs, ctx.config, p, ws("net_tangential_N"));
     if (!v.defined()) continue;
     std::string note;
-    V verdict;
-    if (!v.has_interval()) verdict = V::Inconclusive, note = "no interval";
-    else if (v.half() > tolerance(res, v.value))
-      verdict = V::Inconclusive, note = "half-width " + fmt(v.half()) + " N > " + res_text(res) + " of |value|";
-    else if (v.below_zero()) verdict = V::Reproduced;
-    else if (v.above_zero()) verdict = V::NotReproduced, note = "net drag upward";
-    else verdict = V::Inconclusive, note = "interval contains 0";
+    const V verdict = side_rule(v, 0, -1, note);
     items.push_back(item(ctx, p, "net_tangential_N [N]", v, verdict, note));
+    named.push_back(table1_scene(facts(ctx, p)));
   }
-  ctx.items.insert(ctx.items.end(), items.begin(), items.end());
-  return aggregate(items, "points (Γ > 1, μ_pw > 0)");
+  return judge_named(ctx, items, named, "runs of the Table 1 scene");
 }
 
-// ---- impulse_asymmetry: impulse_down > impulse_up with disjoint intervals; ratio half-width <= 20 %.
+// ---- impulse_asymmetry: at the Table 1 scene, down_up_ratio wholly > 1 -> reproduced, wholly < 1 -> not.
 ClaimResult impulse_asymmetry(ClaimContext& ctx) {
-  const Resolution res = parse_resolution(ctx.row.resolution, 0.2, true);
   std::vector<ClaimItem> items;
+  std::vector<bool> named;
   for (int p : points_of(ctx)) {
     if (!convecting_regime(facts(ctx, p))) continue;
-    Combined down = combined(ctx.rs, ctx.config, p, ws("impulse_down_Ns"));
-    Combined up = combined(ctx.rs, ctx.config, p, ws("impulse_up_Ns"));
     Combined ratio = combined(ctx.rs, ctx.config, p, ws("down_up_ratio"));
-    if (!down.defined() || !up.defined()) continue;
+    if (!ratio.defined()) continue;
     std::string note;
-    V verdict;
-    if (!down.has_interval() || !up.has_interval()) verdict = V::Inconclusive, note = "no interval";
-    else if (ratio.has_interval() && ratio.half() > tolerance(res, ratio.value))
-      verdict = V::Inconclusive, note = "ratio half-width " + fmt(ratio.half()) + " > " + res_text(res) + " of the ratio";
-    else if (down.lo > up.hi) verdict = V::Reproduced;
-    else if (down.hi < up.lo) verdict = V::NotReproduced, note = "upward impulse larger";
-    else verdict = V::Inconclusive, note = "intervals overlap";
-    items.push_back(item(ctx, p, "down_up_ratio", ratio.defined() ? ratio : difference(down, up), verdict,
-                         note + (note.empty() ? "" : "; ") + "down " + fmt_interval(down) + ", up " + fmt_interval(up) + " N s"));
+    const V verdict = side_rule(ratio, 1, +1, note);
+    items.push_back(item(ctx, p, "down_up_ratio", ratio, verdict, note));
+    named.push_back(table1_scene(facts(ctx, p)));
   }
-  ctx.items.insert(ctx.items.end(), items.begin(), items.end());
-  return aggregate(items, "points (Γ > 1, μ_pw > 0)");
+  return judge_named(ctx, items, named, "runs of the Table 1 scene");
 }
 
-// ---- onsets_rising: onsets_rising > onsets_falling with disjoint intervals, each within ±20 %.
+namespace {
+
+/// One of wall_contacts.rising_vs_falling's comparisons (v2 records).
+Quantity rising_vs_falling(const std::string& definition) {
+  const std::string base = "/observables/wall_contacts/rising_vs_falling/" + definition;
+  return {"rising_minus_falling_" + definition, "rising − falling (" + definition + ")", "", base + "/rising_minus_falling",
+          base + "/ci95", "wall_contacts"};
+}
+
+}  // namespace
+
+// ---- onsets_rising: at the Table 1 scene, onsets per second of rising flight against falling
+// flight, the impact apart: "rising" -> reproduced, "falling" -> not; the note says whether the
+// four definitions agree.
 ClaimResult onsets_rising(ClaimContext& ctx) {
-  const Resolution res = parse_resolution(ctx.row.resolution, 0.2, true);
-  // The rule names the per-cycle counts; a rule written with the rates (per_s) uses those.
-  const bool rates = ctx.row.rule.find("per_s") != std::string::npos;
-  const std::string unit = rates ? "_per_s" : "_per_cycle";
   std::vector<ClaimItem> items;
+  std::vector<bool> named;
+  const char* defs[4] = {"per_s_impact_apart", "per_cycle_impact_apart", "per_s_impact_as_falling",
+                         "per_cycle_impact_as_falling"};
   for (int p : points_of(ctx)) {
     if (!convecting_regime(facts(ctx, p))) continue;
-    Combined r = combined(ctx.rs, ctx.config, p, wc("onsets_rising" + unit));
-    Combined f = combined(ctx.rs, ctx.config, p, wc("onsets_falling" + unit));
-    if (!r.defined() || !f.defined()) continue;
+    Combined v = combined(ctx.rs, ctx.config, p, rising_vs_falling(defs[0]));
+    if (!v.defined()) continue;
     std::string note;
-    V verdict;
-    if (!r.has_interval() || !f.has_interval()) verdict = V::Inconclusive, note = "no interval";
-    else if (r.half() > tolerance(res, r.value) || f.half() > tolerance(res, f.value))
-      verdict = V::Inconclusive, note = "an interval is wider than " + res_text(res) + " of its value";
-    else if (r.lo > f.hi) verdict = V::Reproduced;
-    else if (r.hi < f.lo) verdict = V::NotReproduced, note = "more onsets while falling";
-    else verdict = V::Inconclusive, note = "intervals overlap";
-    items.push_back(item(ctx, p, "onsets rising - falling" + unit, difference(r, f), verdict,
-                         note + (note.empty() ? "" : "; ") + "rising " + fmt_interval(r) + ", falling " + fmt_interval(f)));
+    const V verdict = side_rule(v, 0, +1, note);
+    std::string others;
+    bool agree = true;
+    for (int k = 1; k < 4; ++k) {
+      Combined o = combined(ctx.rs, ctx.config, p, rising_vs_falling(defs[k]));
+      std::string n2;
+      const V ov = side_rule(o, 0, +1, n2);
+      agree = agree && ov == verdict;
+      others += std::string(others.empty() ? "" : ", ") + defs[k] + " " + verdict_text(ov);
+    }
+    note += std::string(note.empty() ? "" : "; ") + (agree ? "all four definitions agree" : "definitions disagree: " + others);
+    items.push_back(item(ctx, p, "onsets per s rising − falling (flight, impact apart)", v, verdict, note));
+    named.push_back(table1_scene(facts(ctx, p)));
   }
-  ctx.items.insert(ctx.items.end(), items.begin(), items.end());
-  return aggregate(items, "points (Γ > 1, μ_pw > 0)");
+  return judge_named(ctx, items, named, "runs of the Table 1 scene");
 }
 
-// ---- j_zero_frictionless_wall: at μ_pw = 0 both directions none and J intervals contain 0, within
-// 20 % of the baseline J (the same point with μ_pw > 0, the largest μ_pw if several).
+// ---- j_zero_frictionless_wall: at the Table 1 scene with μ_pw = 0, both walls' wall-band
+// direction none -> reproduced; down or up at either wall -> not reproduced.
 ClaimResult j_zero_frictionless_wall(ClaimContext& ctx) {
-  const Resolution res = parse_resolution(ctx.row.resolution, 0.2, true);
   std::vector<ClaimItem> items;
-  const auto pts = points_of(ctx);
-  for (int p : pts) {
+  std::vector<bool> named;
+  for (int p : points_of(ctx)) {
     const SceneFacts& f = facts(ctx, p);
     if (!(f.mu_pw == 0) || f.gamma <= 1) continue;
     const std::string dl = combined_direction(ctx.rs, ctx.config, p, Wall::Left);
     const std::string dr = combined_direction(ctx.rs, ctx.config, p, Wall::Right);
     if (dl == "n/a" && dr == "n/a") continue;
-    Combined jl = combined(ctx.rs, ctx.config, p, wall_quantity(Wall::Left, "J_per_cycle"));
-    Combined jr = combined(ctx.rs, ctx.config, p, wall_quantity(Wall::Right, "J_per_cycle"));
-    // The baseline: the same scene with frictional walls.
-    const std::string key = without_paths(ctx.rs.points[static_cast<std::size_t>(p)].spec, wall_friction_fields()).dump();
-    int base = -1;
-    for (int q : pts)
-      if (facts(ctx, q).mu_pw > 0 &&
-          without_paths(ctx.rs.points[static_cast<std::size_t>(q)].spec, wall_friction_fields()).dump() == key &&
-          (base < 0 || facts(ctx, q).mu_pw > facts(ctx, base).mu_pw))
-        base = q;
-    double tol = kNaN;
+    Combined band = mean_of({combined(ctx.rs, ctx.config, p, wall_quantity(Wall::Left, "band_dy_rel_over_d_per_cycle")),
+                             combined(ctx.rs, ctx.config, p, wall_quantity(Wall::Right, "band_dy_rel_over_d_per_cycle"))});
     std::string note = "directions " + dl + "/" + dr;
-    if (base >= 0) {
-      Combined jb = mean_of({combined(ctx.rs, ctx.config, base, wall_quantity(Wall::Left, "J_per_cycle")),
-                             combined(ctx.rs, ctx.config, base, wall_quantity(Wall::Right, "J_per_cycle"))});
-      if (jb.defined()) tol = tolerance(res, jb.value);
-      note += "; baseline " + ctx.rs.points[static_cast<std::size_t>(base)].name + " J = " + fmt(jb.value);
-    }
     V verdict;
-    auto contains0 = [](const Combined& j) { return j.has_interval() && j.lo <= 0 && j.hi >= 0; };
     if (dl == "down" || dl == "up" || dr == "down" || dr == "up") {
       verdict = V::NotReproduced;
-      note += "; a convection cell at μ_pw = 0";
-    } else if (!contains0(jl) || !contains0(jr)) {
-      verdict = V::Inconclusive;
-      note += "; a J interval is missing or excludes 0";
-    } else if (!std::isfinite(tol)) {
-      verdict = V::Inconclusive;
-      note += "; no baseline run with μ_pw > 0 at this point to set the resolution";
-    } else if (std::max(jl.half(), jr.half()) > tol) {
-      verdict = V::Inconclusive;
-      note += "; J half-width > " + res_text(res) + " of the baseline J (" + fmt(tol) + ")";
-    } else {
+      note += "; a wall flow at μ_pw = 0";
+    } else if (dl == "none" && dr == "none") {
       verdict = V::Reproduced;
+    } else {
+      verdict = V::Inconclusive;
+      note += "; a wall without a reading";
     }
-    items.push_back(item(ctx, p, "J_per_cycle (wall mean) at mu_pw = 0", mean_of({jl, jr}), verdict, note));
+    SceneFacts g = f;
+    g.mu_pw = 1;
+    items.push_back(item(ctx, p, "wall-band dy_rel/d per cycle (wall mean) at μ_pw = 0", band.defined() ? band : Combined{},
+                         verdict, note));
+    named.push_back(table1_scene(g));
   }
-  ctx.items.insert(ctx.items.end(), items.begin(), items.end());
-  return aggregate(items, "points with μ_pw = 0");
+  return judge_named(ctx, items, named, "Table 1 runs with μ_pw = 0");
 }
 
 }  // namespace shaker::report

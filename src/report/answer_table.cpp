@@ -1,0 +1,91 @@
+#include "report/answer_table.h"
+
+#include "results/format.h"
+#include "results/point_values.h"
+
+namespace shaker::report {
+
+namespace {
+
+Quantity shear(const std::string& path) {
+  return {path, path, "", "/observables/wall_shear/" + path, "/observables/wall_shear/ci95/" + path, "wall_shear"};
+}
+
+/// Combined over seeds, divided by the bed weight M g of the point's first run.
+Combined over_weight(const ResultSet& rs, int c, int p, const std::string& path) {
+  Combined v = combined(rs, c, p, shear(path));
+  const auto& runs = rs.runs_at(c, p);
+  if (runs.empty()) return v;
+  const nlohmann::json& r = rs.runs[static_cast<std::size_t>(runs[0])].result;
+  const nlohmann::json* b = block_of(r, "wall_shear");
+  if (!b || !b->contains("bed_weight_N") || !(*b)["bed_weight_N"].is_number()) return Combined{};
+  const double mg = (*b)["bed_weight_N"].get<double>();
+  v.value /= mg, v.lo /= mg, v.hi /= mg;
+  return v;
+}
+
+/// "yes" when every seed's edge-shift check of the window held, "no" when one failed, "n/a" (v1 records).
+std::string edge_robust(const ResultSet& rs, int c, int p, const std::string& window) {
+  std::string out = "n/a";
+  for (int i : rs.runs_at(c, p)) {
+    const nlohmann::json* b = block_of(rs.runs[static_cast<std::size_t>(i)].result, "wall_shear");
+    if (!b) continue;
+    const nlohmann::json::json_pointer ptr("/edge_shift/within_ci95/" + window);
+    if (!b->contains(ptr) || !(*b)[ptr].is_boolean()) continue;
+    if (!(*b)[ptr].get<bool>()) return "no";
+    out = "yes";
+  }
+  return out;
+}
+
+}  // namespace
+
+AnswerTable answer_table(const ResultSet& rs) {
+  AnswerTable out;
+  out.table.header = {"configuration", "point", "left wall: direction, band flux [1/cycle]",
+                      "right wall: direction, band flux [1/cycle]", "net drag [M g]", "down/up impulse ratio",
+                      "drag at impact [M g]", "drag at rest [M g]", "split holds ±5°"};
+  Csv csv({"configuration", "point", "direction_left", "band_flux_left", "band_flux_left_lo", "band_flux_left_hi",
+           "direction_right", "band_flux_right", "band_flux_right_lo", "band_flux_right_hi", "net_over_Mg",
+           "net_over_Mg_lo", "net_over_Mg_hi", "down_up_ratio", "down_up_ratio_lo", "down_up_ratio_hi",
+           "impact_over_Mg", "rest_over_Mg", "split_holds"});
+  for (int c = 0; c < static_cast<int>(rs.configs.size()); ++c) {
+    for (int p = 0; p < static_cast<int>(rs.points.size()); ++p) {
+      if (!rs.has(c, p)) continue;
+      const std::string& label = rs.configs[static_cast<std::size_t>(c)].label;
+      const std::string& point = rs.points[static_cast<std::size_t>(p)].name;
+      std::vector<std::string> row{label, point};
+      std::vector<std::string> crow{label, point};
+      for (Wall w : {Wall::Left, Wall::Right}) {
+        const std::string d = combined_direction(rs, c, p, w);
+        const Combined f = combined(rs, c, p, wall_quantity(w, "band_flux_down_per_cycle"));
+        row.push_back(d + (f.defined() ? ", " + fmt_interval(f) : ""));
+        crow.insert(crow.end(), {d, csv_num(f.value), csv_num(f.lo), csv_num(f.hi)});
+      }
+      const Combined net = over_weight(rs, c, p, "net_tangential_N");
+      const Combined ratio = combined(rs, c, p, shear("down_up_ratio"));
+      const Combined impact = over_weight(rs, c, p, "net_by_window/impact");
+      const Combined rest = over_weight(rs, c, p, "net_by_window/rest");
+      const std::string robust = edge_robust(rs, c, p, "impact") == "yes" && edge_robust(rs, c, p, "rest") == "yes" ? "yes"
+                                 : edge_robust(rs, c, p, "impact") == "n/a"                                          ? "n/a"
+                                                                                                                     : "no";
+      row.insert(row.end(), {fmt_interval(net), fmt_interval(ratio), fmt_interval(impact), fmt_interval(rest), robust});
+      crow.insert(crow.end(), {csv_num(net.value), csv_num(net.lo), csv_num(net.hi), csv_num(ratio.value),
+                               csv_num(ratio.lo), csv_num(ratio.hi), csv_num(impact.value), csv_num(rest.value), robust});
+      out.table.rows.push_back(row);
+      csv.row(crow);
+    }
+  }
+  out.csv = csv.str();
+  out.note =
+      "The answer first. Per configuration and scene point: the wall-band flow at each wall (docs/observables.md §4: the "
+      "particles in the 3 d next to the wall against the bed at the same heights; \"down\" when its 95 % interval lies "
+      "below 0; band flux = particles per cycle crossing the band downward) beside the side-wall drag of Fig. 4: net drag "
+      "and the drag taken at impact and at rest (event windows, §2) in bed weights, and the down/up impulse ratio. "
+      "\"split holds ±5°\": whether moving each window edge by 5° changes the impact and rest shares by less than their "
+      "interval half-widths in every seed; where it does not, the split is not a conclusion. Data: `answer.csv`.";
+  if (out.table.rows.empty()) out.note = "No finished runs.";
+  return out;
+}
+
+}  // namespace shaker::report
