@@ -1,5 +1,7 @@
 #include "report/answer_table.h"
 
+#include <cmath>
+
 #include "results/format.h"
 #include "results/point_values.h"
 
@@ -38,11 +40,18 @@ std::string edge_robust(const ResultSet& rs, int c, int p, const std::string& wi
   return out;
 }
 
+/// "P15: W/d 50, f 20 Hz, Γ 1.61, μ_pw 1, μ_pp 1": the point and the facts that tell the rows apart.
+std::string scene_label(const ScenePoint& pt) {
+  const SceneFacts& f = pt.facts;
+  return pt.name + ": W/d " + fmt(f.W_over_d) + ", f " + fmt(f.frequency_hz) + " Hz, Γ " + fmt(f.gamma) + ", μ_pw " +
+         fmt(f.mu_pw) + ", μ_pp " + fmt(f.mu_pp);
+}
+
 }  // namespace
 
 AnswerTable answer_table(const ResultSet& rs) {
   AnswerTable out;
-  out.table.header = {"configuration", "point", "left wall: direction, band flux [1/cycle]",
+  out.table.header = {"configuration", "scene", "left wall: direction, band flux [1/cycle]",
                       "right wall: direction, band flux [1/cycle]", "net drag [M g]", "down/up impulse ratio",
                       "drag at impact [M g]", "drag at rest [M g]", "split holds ±5°"};
   Csv csv({"configuration", "point", "direction_left", "band_flux_left", "band_flux_left_lo", "band_flux_left_hi",
@@ -54,7 +63,7 @@ AnswerTable answer_table(const ResultSet& rs) {
       if (!rs.has(c, p)) continue;
       const std::string& label = rs.configs[static_cast<std::size_t>(c)].label;
       const std::string& point = rs.points[static_cast<std::size_t>(p)].name;
-      std::vector<std::string> row{label, point};
+      std::vector<std::string> row{label, scene_label(rs.points[static_cast<std::size_t>(p)])};
       std::vector<std::string> crow{label, point};
       for (Wall w : {Wall::Left, Wall::Right}) {
         const std::string d = combined_direction(rs, c, p, w);
@@ -72,8 +81,14 @@ AnswerTable answer_table(const ResultSet& rs) {
       row.insert(row.end(), {fmt_interval(net), fmt_interval(ratio), fmt_interval(impact), fmt_interval(rest), robust});
       crow.insert(crow.end(), {csv_num(net.value), csv_num(net.lo), csv_num(net.hi), csv_num(ratio.value),
                                csv_num(ratio.lo), csv_num(ratio.hi), csv_num(impact.value), csv_num(rest.value), robust});
-      out.table.rows.push_back(row);
       csv.row(crow);
+      // The table shows the runs that answer the question (the contact models on their two
+      // containers, the friction and the f/Γ sweeps: H/d = 20 at W/d = 50 or 100) with a wall band.
+      const SceneFacts& f = rs.points[static_cast<std::size_t>(p)].facts;
+      const bool answer_scene = std::abs(f.H_nominal_over_d - 20) < 0.5 &&
+                                (std::abs(f.W_over_d - 50) < 0.5 || std::abs(f.W_over_d - 100) < 0.5);
+      const bool has_band = combined(rs, c, p, wall_quantity(Wall::Left, "band_flux_down_per_cycle")).defined();
+      if (answer_scene && has_band) out.table.rows.push_back(row);
     }
   }
   out.csv = csv.str();
@@ -83,7 +98,8 @@ AnswerTable answer_table(const ResultSet& rs) {
       "below 0; band flux = particles per cycle crossing the band downward) beside the side-wall drag of Fig. 4: net drag "
       "and the drag taken at impact and at rest (event windows, §2) in bed weights, and the down/up impulse ratio. "
       "\"split holds ±5°\": whether moving each window edge by 5° changes the impact and rest shares by less than their "
-      "interval half-widths in every seed; where it does not, the split is not a conclusion. Data: `answer.csv`.";
+      "interval half-widths in every seed; where it does not, the split is not a conclusion. Shown: the contact models "
+      "on their two containers and the friction and f/Γ sweeps (H/d = 20, W/d = 50 or 100); every point is in `answer.csv`.";
   if (out.table.rows.empty()) out.note = "No finished runs.";
   return out;
 }

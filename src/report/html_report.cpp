@@ -97,10 +97,13 @@ std::string html_report(const ReportContent& rc) {
   for (const auto& s : rc.summary) h += "<p>" + html_inline(s) + "</p>\n";
   h += "<h2 id=\"answer\">Wall-band flow and side-wall drag</h2>\n<p>" + html_inline(rc.answer_note) + "</p>\n" +
        html_table(rc.answer);
+  for (const auto& f : rc.figures)
+    if (f.id == "answer") h += figure_body(f);
   h += "<p class=\"note\">" + html_inline(rc.plots_note) + "</p>\n";
   h += "<p>Sections: <a href=\"#configurations\">configurations</a> · <a href=\"#points\">scene points</a> · "
        "<a href=\"#contact-models\">contact-model table</a> · <a href=\"#claims\">claims</a>";
-  for (const auto& f : rc.figures) h += " · <a href=\"#" + f.id + "\">" + html_inline(f.title.substr(0, f.title.find(':'))) + "</a>";
+  for (const auto& f : rc.figures)
+    if (f.id != "answer") h += " · <a href=\"#" + f.id + "\">" + html_inline(f.title.substr(0, f.title.find(':'))) + "</a>";
   h += " · <a href=\"#" + rc.work_precision.figure.id + "\">work-precision</a>";
   if (!rc.stability.empty()) h += " · <a href=\"#stability\">stability map</a>";
   h += " · <a href=\"#inputs\">inputs</a></p>\n";
@@ -113,7 +116,8 @@ std::string html_report(const ReportContent& rc) {
   h += "<h2 id=\"claims\">Claims</h2>\n<p>" + html_inline(rc.claims_note) + "</p>\n";
   if (rc.claims_defined) h += html_table(rc.claims);
 
-  for (const auto& f : rc.figures) h += "<h2 id=\"" + f.id + "\">" + html_inline(f.title) + "</h2>\n" + figure_body(f);
+  for (const auto& f : rc.figures)
+    if (f.id != "answer") h += "<h2 id=\"" + f.id + "\">" + html_inline(f.title) + "</h2>\n" + figure_body(f);
   const Figure& wp = rc.work_precision.figure;
   h += "<h2 id=\"" + wp.id + "\">" + html_inline(wp.title) + "</h2>\n";
   for (const auto& n : rc.work_precision.notes) h += "<p>" + html_inline(n) + "</p>\n";

@@ -30,6 +30,8 @@ std::string markdown_report(const ReportContent& rc) {
   md += rc.plots_note + (rc.plots_drawn ? " The plots are in report.html; the data of every figure is in its CSV files." : "") + "\n\n";
 
   md += "## Wall-band flow and side-wall drag\n\n" + rc.answer_note + "\n\n" + markdown_table(rc.answer);
+  for (const auto& f : rc.figures)
+    if (f.id == "answer") md += figure_body(f);
   md += "## Configurations\n\n" + markdown_table(rc.configurations);
   md += "## Scene points\n\n" + markdown_table(rc.points);
 
@@ -39,7 +41,8 @@ std::string markdown_report(const ReportContent& rc) {
   md += "## Claims\n\n" + rc.claims_note + "\n\n";
   if (rc.claims_defined) md += markdown_table(rc.claims);
 
-  for (const auto& f : rc.figures) md += "## " + f.title + "\n\n" + figure_body(f);
+  for (const auto& f : rc.figures)
+    if (f.id != "answer") md += "## " + f.title + "\n\n" + figure_body(f);
   md += "## " + rc.work_precision.figure.title + "\n\n";
   for (const auto& n : rc.work_precision.notes) md += n + "\n\n";
   md += figure_body(rc.work_precision.figure);

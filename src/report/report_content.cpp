@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "report/answer_table.h"
+#include "report/fig_answer.h"
 #include "report/contact_model_table.h"
 #include "report/fig_displacement.h"
 #include "report/fig_phase.h"
@@ -131,6 +132,7 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
     files.push_back({"claims.csv", claims_csv(claims)});
   }
 
+  rc.figures.push_back(answer_figure(rs, gp, files));
   rc.figures.push_back(displacement_figure(rs, gp, files));
   rc.figures.push_back(width_depth_figure(rs, gp, files));
   rc.figures.push_back(amplitude_figure(rs, gp, files));
