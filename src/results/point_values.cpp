@@ -75,6 +75,18 @@ std::string seed_direction(const json& result, Wall w) {
   return b->contains(p) && (*b)[p].is_string() ? (*b)[p].get<std::string>() : "";
 }
 
+/// Whether the seed located a cell at the wall (its J interval excludes 0): the cell geometry is
+/// meaningful only there. v2 records keep that as J_direction; in v1 records it is the direction.
+bool has_cell(const json& result, Wall w) {
+  const json* b = block_of(result, "convection");
+  if (!b) return false;
+  json::json_pointer p(std::string("/") + wall_name(w) + "/J_direction");
+  if (!b->contains(p)) p = json::json_pointer(std::string("/") + wall_name(w) + "/direction");
+  if (!b->contains(p) || !(*b)[p].is_string()) return false;
+  const std::string d = (*b)[p].get<std::string>();
+  return d == "down" || d == "up";
+}
+
 }  // namespace
 
 std::string combined_direction(const ResultSet& rs, int config, int point, Wall w) {
@@ -118,8 +130,7 @@ Combined cell_quantity(const ResultSet& rs, int config, int point, Wall w, const
   const Quantity q = wall_quantity(w, key);
   for (int i : rs.runs_at(config, point)) {
     const json& r = rs.runs[static_cast<std::size_t>(i)].result;
-    const std::string d = seed_direction(r, w);
-    if (d == "down" || d == "up") v.push_back(sample_of(r, q));
+    if (has_cell(r, w)) v.push_back(sample_of(r, q));
   }
   return combine_seeds(v);
 }

@@ -47,9 +47,10 @@ std::string combined_direction(const ResultSet& rs, int config, int point, Wall 
 std::string direction_tally(const ResultSet& rs, int config, int point, Wall w);
 
 /// A geometric per-wall quantity (w, h, J/(w/d)) that is meaningful only where the wall has a
-/// direction: combined over the seeds whose direction at that wall is not "none".
+/// located cell: combined over the seeds whose J_direction (v1 records: direction) at that wall is
+/// not "none".
 Combined cell_quantity(const ResultSet& rs, int config, int point, Wall w, const std::string& key);
-/// The mean over the walls of cell_quantity (walls without a direction in any seed left out).
+/// The mean over the walls of cell_quantity (walls without a located cell in any seed left out).
 Combined cell_quantity_wall_mean(const ResultSet& rs, int config, int point, const std::string& key);
 /// The mean over both walls of a quantity defined regardless of direction (J_per_cycle).
 Combined wall_mean(const ResultSet& rs, int config, int point, const std::string& key);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <numbers>
 
 #include "contact/contact_law.h"
@@ -13,6 +14,7 @@
 #include "run/progress.h"
 #include "util/build_info.h"
 #include "util/host_info.h"
+#include "util/spec_error.h"
 
 namespace shaker {
 
@@ -54,9 +56,11 @@ std::string state_hash(const ParticleState& s) {
   return out;
 }
 
-}  // namespace
+using Files = std::vector<std::pair<std::string, std::string>>;
 
-RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOptions& opt) {
+/// One complete run (settle, warm up, measure); the record and the observers' files are returned,
+/// not written.
+RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOptions& opt, Files& files) {
   auto wall_start = std::chrono::steady_clock::now();
   nlohmann::json host = host_info();
   std::unique_ptr<Backend> backend = entry.create(scene, opt.threads);  // may throw SpecError
@@ -151,7 +155,7 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
   for (auto& o : observers) {
     obs[o->name()] = o->finish();
     if (o->status() != "ok" && status == "ok") status = o->status();
-    for (const auto& [file, text] : o->files()) write_file_atomic(opt.out_dir / file, text);
+    for (auto& f : o->files()) files.push_back(std::move(f));
   }
   RunOutcome out;
   if (const NumericalFailure* f = backend->failure()) {
@@ -194,7 +198,111 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
                         {"vy", state.vy},       {"omega", state.omega}};
   }
   out.status = status;
-  write_file_atomic(opt.out_dir / "result.json", r.dump(1));
+  return out;
+}
+
+/// The value at a dotted path of the record and its 95 % interval (the sibling ci95.<leaf>).
+struct PathReading {
+  bool exists = false;
+  double value = 0, lo = 0, hi = 0;
+  bool has_interval = false;
+};
+
+PathReading read_path(const nlohmann::json& r, const std::string& path) {
+  PathReading out;
+  const nlohmann::json* parent = &r;
+  std::size_t start = 0;
+  std::string leaf;
+  for (;;) {
+    const std::size_t dot = path.find('.', start);
+    const std::string key = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (dot == std::string::npos) {
+      leaf = key;
+      break;
+    }
+    if (!parent->is_object() || !parent->contains(key)) return out;
+    parent = &(*parent)[key];
+    start = dot + 1;
+  }
+  if (!parent->is_object() || !parent->contains(leaf)) return out;
+  out.exists = true;
+  const nlohmann::json& v = (*parent)[leaf];
+  if (!v.is_number()) return out;
+  out.value = v.get<double>();
+  if (parent->contains("ci95") && (*parent)["ci95"].contains(leaf)) {
+    const nlohmann::json& ci = (*parent)["ci95"][leaf];
+    if (ci.is_array() && ci.size() == 2 && ci[0].is_number() && ci[1].is_number())
+      out.lo = ci[0].get<double>(), out.hi = ci[1].get<double>(), out.has_interval = true;
+  }
+  return out;
+}
+
+/// Whether every criterion of the rule holds for the record; `detail` gets one entry per criterion.
+bool criteria_met(const nlohmann::json& r, const StopRule& rule, nlohmann::json& detail) {
+  bool all = true;
+  detail = nlohmann::json::object();
+  for (const StopCriterion& c : rule.criteria) {
+    const PathReading p = read_path(r, c.path);
+    if (!p.exists)
+      throw SpecError("/run/until/" + c.path, "no such value in this run's record (a value of the observable's block, "
+                                              "e.g. observables.wall_shear.net_tangential_N)");
+    const double half = p.has_interval ? 0.5 * (p.hi - p.lo) : std::numeric_limits<double>::quiet_NaN();
+    const double limit = c.rel > 0 ? c.rel * std::abs(p.value) : c.abs;
+    const bool met = p.has_interval && half <= limit;
+    detail[c.path] = {{"value", p.value}, {"ci95_half_width", p.has_interval ? nlohmann::json(half) : nlohmann::json(nullptr)},
+                      {"limit", limit}, {"met", met}};
+    all = all && met;
+  }
+  return all;
+}
+
+void write_run(const RunOptions& opt, const Files& files, const nlohmann::json& result) {
+  for (const auto& [file, text] : files) write_file_atomic(opt.out_dir / file, text);
+  write_file_atomic(opt.out_dir / "result.json", result.dump(1));
+}
+
+}  // namespace
+
+RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOptions& opt) {
+  Files files;
+  if (!scene.run.until.active()) {
+    RunOutcome out = run_once(scene, entry, opt, files);
+    write_run(opt, files, out.result);
+    return out;
+  }
+  // The stopping rule: rounds of measure_cycles, 2 x, 4 x, ... (capped at max_cycles), each a
+  // complete run from the same seed, until every interval is tight enough.
+  Scene s = scene;
+  int cycles = scene.run.measure_cycles;
+  nlohmann::json rounds = nlohmann::json::array();
+  double machine_time = 0;
+  RunOutcome out;
+  std::string reason;
+  for (int round = 1;; ++round) {
+    s.run.measure_cycles = cycles;
+    files.clear();
+    RunOptions o = opt;
+    o.label = (opt.label.empty() ? "run" : opt.label) + " (round " + std::to_string(round) + ", " + std::to_string(cycles) + " cycles)";
+    out = run_once(s, entry, o, files);
+    machine_time += out.result.value("wall_time_s", 0.0);
+    nlohmann::json detail;
+    // A numerical failure ends the rule; a warning status (suspect, unsettled) is reported and the
+    // intervals are still judged.
+    const bool failed = out.exit_code != 0;
+    const bool met = !failed && criteria_met(out.result, scene.run.until, detail);
+    rounds.push_back({{"measure_cycles", cycles}, {"criteria", detail}, {"status", out.status}});
+    if (failed) reason = "the round failed (status " + out.status + ")";
+    else if (met) reason = "every interval met its limit";
+    else if (cycles >= scene.run.until.max_cycles) reason = "max_cycles reached with an interval above its limit";
+    if (!reason.empty()) break;
+    cycles = static_cast<int>(std::min<long long>(2LL * cycles, scene.run.until.max_cycles));
+  }
+  out.result["stopping"] = {{"reason", reason},
+                            {"measure_cycles", cycles},
+                            {"met", reason == "every interval met its limit"},
+                            {"rounds", rounds},
+                            {"machine_time_s", machine_time}};
+  write_run(opt, files, out.result);
   return out;
 }
 

@@ -91,7 +91,25 @@ struct SettleSpec {
   double check_interval = 0.01;      ///< s
 };
 
+/// One interval a stopping rule waits for: the 95 % interval of the result value at `path`
+/// (dotted, e.g. "observables.wall_shear.net_tangential_N"; the interval is the sibling
+/// ci95.<leaf>) has a half-width <= rel |value| (rel > 0) or <= abs (abs > 0).
+struct StopCriterion {
+  std::string path;
+  double rel = 0, abs = 0;
+};
+
+/// run.until: measure_cycles, then twice as many, ... up to max_cycles, until every criterion
+/// holds. Each round is a complete run from the same seed, so the final record is exactly the
+/// run of its cycle count; the record says why it stopped.
+struct StopRule {
+  std::vector<StopCriterion> criteria;
+  int max_cycles = 0;
+  bool active() const { return !criteria.empty(); }
+};
+
 struct RunLength {
+  StopRule until;
   SettleSpec settle;
   bool settle_enabled = true;
   int warmup_cycles = 5;

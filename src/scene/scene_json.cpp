@@ -257,6 +257,35 @@ void parse_time_step(JsonObject o, Scene& s) {
   o.finish();
 }
 
+void parse_until(const json& u, const std::string& path, RunLength& r) {
+  if (!u.is_object()) throw SpecError(path, "expected an object {\"observables.<name>.<value>\": {\"ci_half_width_rel\": x}, ..., \"max_cycles\": N}");
+  for (auto it = u.begin(); it != u.end(); ++it) {
+    const std::string kp = path + "/" + it.key();
+    if (it.key() == "max_cycles") {
+      if (!it.value().is_number_integer() || it.value().get<long long>() < 1 || it.value().get<long long>() > 100000000)
+        throw SpecError(kp, "expected an integer in [1, 1e8] (the most measured cycles a round may have)");
+      r.until.max_cycles = static_cast<int>(it.value().get<long long>());
+      continue;
+    }
+    if (it.key().rfind("observables.", 0) != 0 || std::count(it.key().begin(), it.key().end(), '.') < 2)
+      throw SpecError(kp, "expected a dotted path to an observable value, \"observables.<name>.<value>\" (or \"max_cycles\")");
+    if (!it.value().is_object() || it.value().size() != 1)
+      throw SpecError(kp, "expected {\"ci_half_width_rel\": x} or {\"ci_half_width_abs\": y}");
+    StopCriterion c;
+    c.path = it.key();
+    const auto& [k, v] = *it.value().items().begin();
+    if (k != "ci_half_width_rel" && k != "ci_half_width_abs")
+      throw SpecError(kp + "/" + k, "unknown key (allowed: ci_half_width_rel, ci_half_width_abs)");
+    if (!v.is_number() || !(v.get<double>() > 0) || !std::isfinite(v.get<double>()) || (k == "ci_half_width_rel" && v.get<double>() > 10))
+      throw SpecError(kp + "/" + k, k == "ci_half_width_rel" ? "expected a number in (0, 10] (a fraction of |value|)"
+                                                             : "expected a finite number > 0 (in the value's unit)");
+    (k == "ci_half_width_rel" ? c.rel : c.abs) = v.get<double>();
+    r.until.criteria.push_back(c);
+  }
+  if (r.until.criteria.empty()) throw SpecError(path, "names no interval to wait for");
+  if (r.until.max_cycles == 0) throw SpecError(path + "/max_cycles", "required (the most measured cycles a round may have)");
+}
+
 void parse_run(JsonObject o, Scene& s) {
   RunLength& r = s.run;
   if (const json* st = o.raw("settle")) {
@@ -278,6 +307,11 @@ void parse_run(JsonObject o, Scene& s) {
   r.warmup_cycles = static_cast<int>(o.integer("warmup_cycles", Range::closed(0, 1e7), r.warmup_cycles));
   r.measure_cycles = static_cast<int>(o.integer("measure_cycles", Range::closed(0, 1e8), r.measure_cycles));
   r.duration = o.number("duration", Range::closed(0, 1e6), 0);
+  if (const json* u = o.raw("until")) {
+    parse_until(*u, o.path_of("until"), r);
+    if (r.until.max_cycles < r.measure_cycles)
+      throw SpecError(o.path_of("until") + "/max_cycles", "must be >= run.measure_cycles (" + std::to_string(r.measure_cycles) + ")");
+  }
   o.finish();
 }
 
@@ -362,6 +396,13 @@ Scene parse_scene(const json& spec) {
   if (auto n = root.object("native")) parse_native(*n, s);
   if (auto b = root.object("box2d")) parse_box2d(*b, s);
   root.finish();
+  for (const StopCriterion& c : s.run.until.criteria) {
+    const std::string name = c.path.substr(12, c.path.find('.', 12) - 12);
+    if (std::find(s.observables.begin(), s.observables.end(), name) == s.observables.end())
+      throw SpecError("/run/until/" + c.path, "waits for the observable \"" + name + "\", which /observables does not request");
+  }
+  if (s.run.until.active() && (!s.vibration.active() || s.run.measure_cycles < 1))
+    throw SpecError("/run/until", "needs a vibrated scene with run.measure_cycles >= 1 (its first round)");
 
   // Cross-field checks: geometry and run length.
   if (depth_over_d > 0) {

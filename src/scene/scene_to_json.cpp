@@ -51,6 +51,12 @@ nlohmann::json scene_to_json(const Scene& s) {
               {"warmup_cycles", s.run.warmup_cycles},
               {"measure_cycles", s.run.measure_cycles},
               {"duration", s.run.duration}};
+  if (s.run.until.active()) {
+    json u = {{"max_cycles", s.run.until.max_cycles}};
+    for (const auto& c : s.run.until.criteria)
+      u[c.path] = c.rel > 0 ? json{{"ci_half_width_rel", c.rel}} : json{{"ci_half_width_abs", c.abs}};
+    j["run"]["until"] = u;
+  }
   j["observables"] = s.observables;
   j["native"] = {{"clamp_normal", s.native.clamp_normal},
                  {"skin_over_d", s.native.skin_over_d},
