@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "report/answer_table.h"
 #include "report/fig_answer.h"
@@ -126,8 +127,13 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
     rc.claims_note = "claims not defined (" + claims.file.path.string() + ": " +
                      (claims.file.error.empty() ? "the claims table is empty" : claims.file.error) + ")";
   else {
-    rc.claims_note = "Claims and rules read from `" + claims.file.path.string() +
-                     "`; one verdict per configuration over its eligible scene points (details in claims.csv).";
+    // The path as the user would type it: relative to the working directory when it lies below it.
+    std::error_code ec;
+    const std::filesystem::path rel = std::filesystem::relative(claims.file.path, std::filesystem::current_path(), ec);
+    const std::string shown = !ec && !rel.empty() && rel.begin()->string() != ".." ? rel.string() : claims.file.path.string();
+    rc.claims_note = "Claims and rules read from `" + shown +
+                     "`; one verdict per configuration, judged at each claim's named scene (docs/claims.md); runs at "
+                     "other points are extensions with their own verdicts (details in claims.csv, column scope).";
     rc.claims = claims_table(rs, claims);
     files.push_back({"claims.csv", claims_csv(claims)});
   }

@@ -102,6 +102,19 @@ TEST(ReportClaims, IntervalRulesDecideWheneverTheIntervalClearsTheBand) {
   EXPECT_EQ(side_rule(iv(-3, -1), 0, -1, note), Verdict::Reproduced);
 }
 
+TEST(ReportClaims, AConjunctionIsRefutedByAnyRefutedPart) {
+  auto it = [](Verdict v) {
+    ClaimItem i;
+    i.verdict = v;
+    return i;
+  };
+  EXPECT_EQ(all_of({it(Verdict::Reproduced), it(Verdict::NotReproduced)}, "tests").verdict, Verdict::NotReproduced);
+  EXPECT_EQ(all_of({it(Verdict::Reproduced), it(Verdict::Inconclusive)}, "tests").verdict, Verdict::Inconclusive);
+  EXPECT_EQ(all_of({it(Verdict::Reproduced), it(Verdict::Reproduced)}, "tests").verdict, Verdict::Reproduced);
+  // The plain aggregate calls a mixture inconclusive.
+  EXPECT_EQ(aggregate({it(Verdict::Reproduced), it(Verdict::NotReproduced)}, "tests").verdict, Verdict::Inconclusive);
+}
+
 TEST(ReportSeeds, CombinationTakesTheLargerOfWithinAndBetweenSeedSpread) {
   // One seed: its own interval.
   Combined one = combine_seeds({{2.0, 1.5, 2.7, 100}});

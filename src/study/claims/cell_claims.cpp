@@ -201,7 +201,8 @@ ClaimResult w_h_insensitive_to_mu(ClaimContext& ctx) {
     }
   }
   ctx.items.insert(ctx.items.end(), items.begin(), items.end());
-  return aggregate(items, "comparisons with the μ = 1 point");
+  // The rule is a conjunction (docs/claims.md): any difference wholly beyond the band refutes it.
+  return all_of(items, "comparisons with the μ = 1 point");
 }
 
 // ---- w_rises_with_restitution: w(e = 0.8) within 7 ± 1.5 d and Δw = w(0.98) - w(0.8) within 3 ± 1.5 d.
@@ -230,7 +231,8 @@ ClaimResult w_rises_with_restitution(ClaimContext& ctx) {
     items.push_back(item(ctx, hi->point, "w(0.98) - w(0.8) [d]", d, verdict, note));
   }
   ctx.items.insert(ctx.items.end(), items.begin(), items.end());
-  return aggregate(items, "tests");
+  // Both parts must hold (docs/claims.md): either wholly outside its band refutes the claim.
+  return all_of(items, "tests");
 }
 
 }  // namespace shaker::report

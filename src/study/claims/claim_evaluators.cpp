@@ -85,4 +85,12 @@ const std::map<std::string, ClaimEvaluator>& claim_evaluators() {
   return table;
 }
 
+ClaimResult all_of(const std::vector<ClaimItem>& items, const std::string& what) {
+  ClaimResult r = aggregate(items, what);
+  bool any_not = false;
+  for (const auto& i : items) any_not = any_not || i.verdict == V::NotReproduced;
+  if (any_not) r.verdict = V::NotReproduced;
+  return r;
+}
+
 }  // namespace shaker::report

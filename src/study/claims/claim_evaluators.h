@@ -40,4 +40,8 @@ bool parse_band(const std::string& rule, double& centre, double& half);
 /// no data, any mixture -> inconclusive; the detail counts them (and shows the value of a single one).
 ClaimResult aggregate(const std::vector<ClaimItem>& items, const std::string& what);
 
+/// A claim that is a conjunction of its tests: any not reproduced -> not reproduced, all reproduced
+/// -> reproduced, else inconclusive (the detail as for aggregate).
+ClaimResult all_of(const std::vector<ClaimItem>& items, const std::string& what);
+
 }  // namespace shaker::report
