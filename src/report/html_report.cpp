@@ -99,6 +99,15 @@ std::string html_report(const ReportContent& rc) {
        html_table(rc.answer);
   for (const auto& f : rc.figures)
     if (f.id == "answer") h += figure_body(f);
+  // Beside the answer, the Fig. 4 profiles of every configuration at the scene most of them ran
+  // (the first panel of Fig. 4), its ids re-prefixed so that the page keeps each id once.
+  for (const auto& f : rc.figures)
+    if (f.id == "fig4" && !f.panels.empty() && !f.panels[0].svg.empty()) {
+      std::string svg = f.panels[0].svg;
+      for (std::size_t at = svg.find("f4t"); at != std::string::npos; at = svg.find("f4t", at + 3)) svg[at + 2] = 'h';
+      h += "<p>" + html_inline(f.panels[0].title) + " (Fig. 4, all configurations; the full figure below):</p>\n"
+           "<div class=\"panels\"><div class=\"panel\">" + svg + "</div></div>\n";
+    }
   h += "<p class=\"note\">" + html_inline(rc.plots_note) + "</p>\n";
   h += "<p>Sections: <a href=\"#configurations\">configurations</a> · <a href=\"#points\">scene points</a> · "
        "<a href=\"#contact-models\">contact-model table</a> · <a href=\"#claims\">claims</a>";

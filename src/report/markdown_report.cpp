@@ -30,8 +30,13 @@ std::string markdown_report(const ReportContent& rc) {
   md += rc.plots_note + (rc.plots_drawn ? " The plots are in report.html; the data of every figure is in its CSV files." : "") + "\n\n";
 
   md += "## Wall-band flow and side-wall drag\n\n" + rc.answer_note + "\n\n" + markdown_table(rc.answer);
-  for (const auto& f : rc.figures)
+  for (const auto& f : rc.figures) {
+    if (f.id == "answer" && !f.panels.empty() && !f.panels[0].svg.empty()) md += "![" + f.title + "](answer_1.svg)\n\n";
     if (f.id == "answer") md += figure_body(f);
+  }
+  for (const auto& f : rc.figures)
+    if (f.id == "fig4" && !f.panels.empty() && !f.panels[0].svg.empty())
+      md += "![" + f.panels[0].title + "](fig4_1.svg)\n\n" + f.panels[0].title + " (Fig. 4, all configurations; the full figure below).\n\n";
   md += "## Configurations\n\n" + markdown_table(rc.configurations);
   md += "## Scene points\n\n" + markdown_table(rc.points);
 
