@@ -273,7 +273,10 @@ void parse_until(const json& u, const std::string& path, RunLength& r) {
       throw SpecError(kp, "expected {\"ci_half_width_rel\": x} or {\"ci_half_width_abs\": y}");
     StopCriterion c;
     c.path = it.key();
-    const auto& [k, v] = *it.value().items().begin();
+    // The one key: the value's iterator outlives both references (items() returns a temporary).
+    const auto only = it.value().begin();
+    const std::string k = only.key();
+    const json& v = only.value();
     if (k != "ci_half_width_rel" && k != "ci_half_width_abs")
       throw SpecError(kp + "/" + k, "unknown key (allowed: ci_half_width_rel, ci_half_width_abs)");
     if (!v.is_number() || !(v.get<double>() > 0) || !std::isfinite(v.get<double>()) || (k == "ci_half_width_rel" && v.get<double>() > 10))
