@@ -23,7 +23,6 @@ void WallBandFlux::begin(double W, double d, double H, long cycles) {
 void WallBandFlux::add(long cycle, double x0, double y0, double dy) {
   if (cycle < 0 || cycle >= static_cast<long>(num_[0].size())) return;
   if (!(y0 >= y_lo_ && y0 < y_hi_)) return;
-  open_cycle_ = cycle;
   const int r = std::min(rows_ - 1, static_cast<int>((y0 - y_lo_) / row_));
   row_n_[r] += 1, row_dy_[r] += dy;
   const int side = x0 < band_ ? 0 : x0 > W_ - band_ ? 1 : -1;
@@ -45,7 +44,6 @@ void WallBandFlux::end_cycle(long cycle) {
   }
   std::fill(row_n_.begin(), row_n_.end(), 0.0);
   std::fill(row_dy_.begin(), row_dy_.end(), 0.0);
-  open_cycle_ = -1;
 }
 
 WallBandFlux::Reading WallBandFlux::reading(int side) const {

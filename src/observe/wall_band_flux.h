@@ -48,7 +48,6 @@ class WallBandFlux {
  private:
   double W_ = 0, band_ = 0, y_lo_ = 0, y_hi_ = 0, row_ = 0;
   int rows_ = 0;
-  long open_cycle_ = -1;
   std::vector<double> row_n_, row_dy_;          ///< the open cycle, per row: all particles
   std::vector<double> band_n_[2], band_dy_[2];  ///< the open cycle, per row: band particles
   std::vector<double> num_[2], den_[2];         ///< per closed cycle: sum of relative dy, band count

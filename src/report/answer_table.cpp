@@ -9,23 +9,6 @@ namespace shaker::report {
 
 namespace {
 
-Quantity shear(const std::string& path) {
-  return {path, path, "", "/observables/wall_shear/" + path, "/observables/wall_shear/ci95/" + path, "wall_shear"};
-}
-
-/// Combined over seeds, divided by the bed weight M g of the point's first run.
-Combined over_weight(const ResultSet& rs, int c, int p, const std::string& path) {
-  Combined v = combined(rs, c, p, shear(path));
-  const auto& runs = rs.runs_at(c, p);
-  if (runs.empty()) return v;
-  const nlohmann::json& r = rs.runs[static_cast<std::size_t>(runs[0])].result;
-  const nlohmann::json* b = block_of(r, "wall_shear");
-  if (!b || !b->contains("bed_weight_N") || !(*b)["bed_weight_N"].is_number()) return Combined{};
-  const double mg = (*b)["bed_weight_N"].get<double>();
-  v.value /= mg, v.lo /= mg, v.hi /= mg;
-  return v;
-}
-
 /// "yes" when every seed's edge-shift check of the window held, "no" when one failed, "n/a" (v1 records).
 std::string edge_robust(const ResultSet& rs, int c, int p, const std::string& window) {
   std::string out = "n/a";
@@ -71,13 +54,12 @@ AnswerTable answer_table(const ResultSet& rs) {
         row.push_back(d + (f.defined() ? ", " + fmt_interval(f) : ""));
         crow.insert(crow.end(), {d, csv_num(f.value), csv_num(f.lo), csv_num(f.hi)});
       }
-      const Combined net = over_weight(rs, c, p, "net_tangential_N");
-      const Combined ratio = combined(rs, c, p, shear("down_up_ratio"));
-      const Combined impact = over_weight(rs, c, p, "net_by_window/impact");
-      const Combined rest = over_weight(rs, c, p, "net_by_window/rest");
-      const std::string robust = edge_robust(rs, c, p, "impact") == "yes" && edge_robust(rs, c, p, "rest") == "yes" ? "yes"
-                                 : edge_robust(rs, c, p, "impact") == "n/a"                                          ? "n/a"
-                                                                                                                     : "no";
+      const Combined net = combined_over_weight(rs, c, p, block_quantity("wall_shear", "net_tangential_N"));
+      const Combined ratio = combined(rs, c, p, block_quantity("wall_shear", "down_up_ratio"));
+      const Combined impact = combined_over_weight(rs, c, p, block_quantity("wall_shear", "net_by_window/impact"));
+      const Combined rest = combined_over_weight(rs, c, p, block_quantity("wall_shear", "net_by_window/rest"));
+      const std::string at_impact = edge_robust(rs, c, p, "impact"), at_rest = edge_robust(rs, c, p, "rest");
+      const std::string robust = at_impact == "n/a" ? "n/a" : at_impact == "yes" && at_rest == "yes" ? "yes" : "no";
       row.insert(row.end(), {fmt_interval(net), fmt_interval(ratio), fmt_interval(impact), fmt_interval(rest), robust});
       crow.insert(crow.end(), {csv_num(net.value), csv_num(net.lo), csv_num(net.hi), csv_num(ratio.value),
                                csv_num(ratio.lo), csv_num(ratio.hi), csv_num(impact.value), csv_num(rest.value), robust});

@@ -7,24 +7,6 @@
 
 namespace shaker::report {
 
-namespace {
-
-/// The net drag over M g, combined over seeds (M g from the point's first run).
-Combined drag_over_weight(const ResultSet& rs, int c, int p) {
-  const Quantity q{"net_tangential_N", "net", "N", "/observables/wall_shear/net_tangential_N",
-                   "/observables/wall_shear/ci95/net_tangential_N", "wall_shear"};
-  Combined v = combined(rs, c, p, q);
-  const auto& runs = rs.runs_at(c, p);
-  if (runs.empty()) return Combined{};
-  const nlohmann::json* b = block_of(rs.runs[static_cast<std::size_t>(runs[0])].result, "wall_shear");
-  if (!b || !b->contains("bed_weight_N") || !(*b)["bed_weight_N"].is_number()) return Combined{};
-  const double mg = (*b)["bed_weight_N"].get<double>();
-  v.value /= mg, v.lo /= mg, v.hi /= mg;
-  return v;
-}
-
-}  // namespace
-
 Figure answer_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputFile>& files) {
   Figure fig;
   fig.id = "answer";
@@ -39,7 +21,7 @@ Figure answer_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputF
     int n = 0;
     for (int p = 0; p < static_cast<int>(rs.points.size()); ++p) {
       if (!rs.has(c, p)) continue;
-      const Combined x = drag_over_weight(rs, c, p);
+      const Combined x = combined_over_weight(rs, c, p, block_quantity("wall_shear", "net_tangential_N"));
       const Combined y = mean_of({combined(rs, c, p, wall_quantity(Wall::Left, "band_flux_down_per_cycle")),
                                   combined(rs, c, p, wall_quantity(Wall::Right, "band_flux_down_per_cycle"))});
       if (!x.defined() || !y.defined()) continue;

@@ -60,6 +60,21 @@ Combined combined(const ResultSet& rs, int config, int point, const Quantity& q)
 
 const char* wall_name(Wall w) { return w == Wall::Left ? "left" : "right"; }
 
+Quantity block_quantity(const std::string& block, const std::string& key) {
+  return {key, key, "", "/observables/" + block + "/" + key, "/observables/" + block + "/ci95/" + key, block};
+}
+
+Combined combined_over_weight(const ResultSet& rs, int config, int point, const Quantity& q) {
+  const auto& runs = rs.runs_at(config, point);
+  if (runs.empty()) return Combined{};
+  const json* b = block_of(rs.runs[static_cast<std::size_t>(runs[0])].result, "wall_shear");
+  if (!b || !b->contains("bed_weight_N") || !(*b)["bed_weight_N"].is_number()) return Combined{};
+  const double mg = (*b)["bed_weight_N"].get<double>();
+  Combined v = combined(rs, config, point, q);
+  v.value /= mg, v.lo /= mg, v.hi /= mg;
+  return v;
+}
+
 Quantity wall_quantity(Wall w, const std::string& key) {
   const std::string side = wall_name(w);
   return {key + "_" + side, key + " (" + side + ")", "", "/observables/convection/" + side + "/" + key,

@@ -23,11 +23,18 @@ struct Quantity {
   std::string block;     ///< observable block (its "cycles" count the samples)
 };
 
+/// A value of an observable block by its path below the block (e.g. "net_by_window/impact"), with
+/// the interval at ci95/<path>.
+Quantity block_quantity(const std::string& block, const std::string& key);
+
 /// One seed's reading of `q` (undefined when the block is not applicable or the value is null).
 SeedSample sample_of(const nlohmann::json& result, const Quantity& q);
 
 /// The seeds of (config, point) combined (combine_seeds).
 Combined combined(const ResultSet& rs, int config, int point, const Quantity& q);
+/// combined(q) in bed weights: divided by wall_shear.bed_weight_N of the point's first run
+/// (undefined without it).
+Combined combined_over_weight(const ResultSet& rs, int config, int point, const Quantity& q);
 
 /// The observable block of a record, or nullptr when absent or not applicable.
 const nlohmann::json* block_of(const nlohmann::json& result, const std::string& block);

@@ -108,11 +108,7 @@ std::vector<int> points_of(const ClaimContext& ctx) {
 
 const SceneFacts& facts(const ClaimContext& ctx, int p) { return ctx.rs.points[static_cast<std::size_t>(p)].facts; }
 
-Quantity ws(const std::string& key) {
-  return {key, key, "", "/observables/wall_shear/" + key, "/observables/wall_shear/ci95/" + key, "wall_shear"};
-}
-Quantity wc(const std::string& key) {
-  return {key, key, "", "/observables/wall_contacts/" + key, "/observables/wall_contacts/ci95/" + key, "wall_contacts"};
-}
+Quantity ws(const std::string& key) { return block_quantity("wall_shear", key); }
+Quantity wc(const std::string& key) { return block_quantity("wall_contacts", key); }
 
 }  // namespace shaker::report
