@@ -5,7 +5,8 @@
 // Geometry (container frame = lab frame at t = 0): floor face at y = 0, left wall inner face at
 // x = 0, right at x = W, walls wall_height tall above the floor face, thickness t. The floor spans
 // x in [-t, W + t] (under the walls) and the walls reach down to y = -t when there is a floor, so
-// the corners are closed. Box2D rounds every polygon by a skin (b2_polygonRadius, 0.01 units); the
+// the corners are closed. A leaning side wall (scene/side_wall_frame.h) is the same box turned
+// about the wall's foot, its face reaching from the top down to y = -t, so it meets the floor box. Box2D rounds every polygon by a skin (b2_polygonRadius, 0.01 units); the
 // boxes are shrunk by that skin so that the contact surface is the nominal face and a disc resting on
 // a wall penetrates it by the linear slop, exactly as a disc resting on a disc does.
 

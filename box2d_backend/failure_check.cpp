@@ -12,6 +12,7 @@ FailureCheck::FailureCheck(const Scene& s) {
   right_ = c.present && c.right;
   width_ = c.width;
   margin_ = s.particles.d_max;
+  left_frame_ = side_wall_frame(c, Wall::Left), right_frame_ = side_wall_frame(c, Wall::Right);
 }
 
 std::optional<NumericalFailure> FailureCheck::check(long step, int particle, double x, double y, double vx,
@@ -21,8 +22,12 @@ std::optional<NumericalFailure> FailureCheck::check(long step, int particle, dou
   };
   if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(vx) || !std::isfinite(vy) || !std::isfinite(omega))
     return fail("nan", NAN, "has a non-finite position or velocity");
-  if (left_ && x < -margin_) return fail("escape", x, "is beyond the left wall (x = " + std::to_string(x) + " m)");
-  if (right_ && x > width_ + margin_)
+  // Distances from the faces, so a leaning wall is judged along its own normal (for a vertical
+  // wall: x < -margin, x > W + margin).
+  const double h = y - y_container;
+  if (left_ && left_frame_.distance(x, h) < -margin_)
+    return fail("escape", x, "is beyond the left wall (x = " + std::to_string(x) + " m)");
+  if (right_ && right_frame_.distance(x, h) < -margin_)
     return fail("escape", x, "is beyond the right wall (x = " + std::to_string(x) + " m)");
   if (floor_ && y - y_container < -margin_)
     return fail("escape", y - y_container,

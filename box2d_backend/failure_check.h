@@ -11,6 +11,7 @@
 
 #include "backend/backend.h"
 #include "scene/scene.h"
+#include "backend/side_wall_frame.h"
 
 namespace shaker::box2d {
 
@@ -26,6 +27,7 @@ class FailureCheck {
  private:
   bool floor_ = false, left_ = false, right_ = false;
   double width_ = 0, margin_ = 0;
+  SideWallFrame left_frame_, right_frame_;
 };
 
 }  // namespace shaker::box2d

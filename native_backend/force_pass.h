@@ -261,7 +261,8 @@ void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const
 
 /// Wall forces of the wall candidates idx[c0, c1) (see WallCandidates), added to the particle
 /// arrays' forces. The wall's velocity enters the relative velocity (side-wall friction is what
-/// drives the convection). Returns the number of particle-wall contacts; `loads` (a WallLoadSum
+/// drives the convection); for a leaning wall its vertical motion splits into the wall's normal
+/// and tangential motion through the contact frame (n, t) itself. Returns the number of particle-wall contacts; `loads` (a WallLoadSum
 /// or WallLoadLog) gets each contact in candidate order when Record.
 template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool Record, class Loads>
 long wall_forces(ParticleView p, const PairLaw& pw, const WallGeometry& g, WallContacts& wc, double dt,
@@ -274,8 +275,9 @@ long wall_forces(ParticleView p, const PairLaw& pw, const WallGeometry& g, WallC
     std::uint8_t now = 0;
     const bool near_floor = g.floor && p.y[i] - p.r[i] < g.y_floor;
     const bool below_top = p.y[i] <= g.top;
-    const bool near_left = g.left && below_top && p.x[i] < p.r[i];
-    const bool near_right = g.right && below_top && p.x[i] > g.width - p.r[i];
+    const double s_left = g.left_distance(p.x[i], p.y[i]), s_right = g.right_distance(p.x[i], p.y[i]);
+    const bool near_left = g.left && below_top && s_left < p.r[i];
+    const bool near_right = g.right && below_top && s_right < p.r[i];
     if (near_floor | near_left | near_right) {
       for (int wall = 0; wall < 3; ++wall) {
         double nx, ny, delta;
@@ -284,10 +286,10 @@ long wall_forces(ParticleView p, const PairLaw& pw, const WallGeometry& g, WallC
           nx = 0, ny = 1, delta = p.r[i] - (p.y[i] - g.y_floor);
         } else if (wall == 1) {
           if (!near_left) continue;
-          nx = 1, ny = 0, delta = p.r[i] - p.x[i];
+          nx = g.cos_l, ny = g.sin_l, delta = p.r[i] - s_left;
         } else {
           if (!near_right) continue;
-          nx = -1, ny = 0, delta = p.r[i] - (g.width - p.x[i]);
+          nx = -g.cos_r, ny = g.sin_r, delta = p.r[i] - s_right;
         }
         now |= static_cast<std::uint8_t>(1u << wall);
         const double dvx = p.vx[i], dvy = p.vy[i] - g.v_wall;

@@ -65,6 +65,8 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   g_.left = s.container.present && s.container.left;
   g_.right = s.container.present && s.container.right;
   g_.width = s.container.width;
+  g_.cos_l = std::cos(s.container.tilt_left), g_.sin_l = std::sin(s.container.tilt_left);
+  g_.cos_r = std::cos(s.container.tilt_right), g_.sin_r = std::sin(s.container.tilt_right);
   double aw = s.vibration.amplitude * 2 * M_PI * s.vibration.frequency;
   limits_.max_overlap_fraction = s.native.max_overlap_fraction;
   limits_.ke_factor = s.native.ke_blowup_factor;

@@ -37,14 +37,16 @@ std::optional<NumericalFailure> find_failure(const ParticleArrays& p, const Neig
   // run with the reason instead (found in fig3_amplitude at f = 5 Hz, Gamma = 2, walls 100 d).
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = p.r[i];
-    const bool out_left = g.left && p.x[i] < -r, out_right = g.right && p.x[i] > g.width + r;
+    const bool out_left = g.left && g.left_distance(p.x[i], p.y[i]) < -r;
+    const bool out_right = g.right && g.right_distance(p.x[i], p.y[i]) < -r;
     const bool below = g.floor && p.y[i] < g.y_floor - r;
     if (out_left || out_right || below) {
       std::ostringstream m;
       m << "particle " << id[i] << " left the container (x = " << p.x[i] << " m, height above the floor " << p.y[i] - g.y_floor
         << " m, walls " << g.top - g.y_floor << " m tall)"
         << (below ? ": through the floor (time step too large?)" : ": over a side wall; raise container.wall_height");
-      return fail("escape", static_cast<int>(i), out_left ? p.x[i] : out_right ? p.x[i] - g.width : p.y[i] - g.y_floor, m.str());
+      return fail("escape", static_cast<int>(i),
+                  out_left ? g.left_distance(p.x[i], p.y[i]) : out_right ? -g.right_distance(p.x[i], p.y[i]) : p.y[i] - g.y_floor, m.str());
     }
   }
   // A particle that moves a large part of its diameter per step can pass through a partner or a
@@ -79,9 +81,9 @@ std::optional<NumericalFailure> find_failure(const ParticleArrays& p, const Neig
       if (frac > worst) worst = frac, worst_i = static_cast<int>(i);
     }
     if (p.y[i] <= g.top) {
-      if (g.left && (p.r[i] - p.x[i]) / d > worst) worst = (p.r[i] - p.x[i]) / d, worst_i = static_cast<int>(i);
-      if (g.right && (p.r[i] - (g.width - p.x[i])) / d > worst)
-        worst = (p.r[i] - (g.width - p.x[i])) / d, worst_i = static_cast<int>(i);
+      const double fl = (p.r[i] - g.left_distance(p.x[i], p.y[i])) / d, fr = (p.r[i] - g.right_distance(p.x[i], p.y[i])) / d;
+      if (g.left && fl > worst) worst = fl, worst_i = static_cast<int>(i);
+      if (g.right && fr > worst) worst = fr, worst_i = static_cast<int>(i);
     }
   }
   if (worst > lim.max_overlap_fraction) {
@@ -120,14 +122,15 @@ GuardScreen screen(ConstParticleView p, const NeighbourList& nl, const WallGeome
     // |v| <= max is false for NaN and infinities: std::isfinite, in a form that vectorises.
     const bool finite = std::abs(p.x[i]) <= big && std::abs(p.y[i]) <= big && std::abs(p.vx[i]) <= big &&
                         std::abs(p.vy[i]) <= big && std::abs(p.w[i]) <= big;
-    const bool out = (g.left && p.x[i] < -p.r[i]) || (g.right && p.x[i] > g.width + p.r[i]) || (g.floor && p.y[i] < g.y_floor - p.r[i]);
+    const bool out = (g.left && g.left_distance(p.x[i], p.y[i]) < -p.r[i]) ||
+                     (g.right && g.right_distance(p.x[i], p.y[i]) < -p.r[i]) || (g.floor && p.y[i] < g.y_floor - p.r[i]);
     const bool fast = std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) * lim.dt > 0.25 * 2 * p.r[i];
     flagged |= static_cast<int>(!finite || out || fast);
     const double d = 2 * p.r[i];
     const double floor_frac = g.floor ? (p.r[i] - (p.y[i] - g.y_floor)) / d : 0.0;
     const bool side = p.y[i] <= g.top;
-    const double left_frac = g.left && side ? (p.r[i] - p.x[i]) / d : 0.0;
-    const double right_frac = g.right && side ? (p.r[i] - (g.width - p.x[i])) / d : 0.0;
+    const double left_frac = g.left && side ? (p.r[i] - g.left_distance(p.x[i], p.y[i])) / d : 0.0;
+    const double right_frac = g.right && side ? (p.r[i] - g.right_distance(p.x[i], p.y[i])) / d : 0.0;
     worst = std::max(worst, std::max(floor_frac, std::max(left_frac, right_frac)));
   }
   if (!flagged) {  // (non-finite positions would make the overlaps meaningless)

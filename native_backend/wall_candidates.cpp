@@ -22,8 +22,9 @@ void WallCandidates::select(const ParticleArrays& p, const NeighbourList& nl, co
   for (std::size_t i = 0; i < n; ++i) {
     const double r = p.r[i];
     const bool floor = g.floor && yr[i] - r - g.y_floor < skin;
-    const bool left = g.left && xr[i] - r < skin;
-    const bool right = g.right && g.width - xr[i] - r < skin;
+    // The floor's motion since the selection (< skin/2) moves a leaning wall's face by at most as much.
+    const bool left = g.left && g.left_distance(xr[i], yr[i]) - r < skin;
+    const bool right = g.right && g.right_distance(xr[i], yr[i]) - r < skin;
     if (floor | left | right) {
       index_.push_back(static_cast<std::int32_t>(i));
       listed_[i] = 1;

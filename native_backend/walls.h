@@ -15,8 +15,16 @@ struct WallGeometry {
   bool floor = false, left = false, right = false;
   double y_floor = 0;       ///< m
   double v_wall = 0;        ///< vertical velocity of the container (m/s)
-  double width = 0;         ///< m; left wall at x = 0, right at x = width
+  double width = 0;         ///< m; left wall's foot at x = 0, right's at x = width
   double top = 0;           ///< lab y of the side walls' top (m)
+  /// cos and sin of each side wall's lean from the vertical (positive outward): inward normals
+  /// (cos_l, sin_l) and (-cos_r, sin_r), as scene/side_wall_frame.h. A vertical wall has 1 and 0,
+  /// and then every distance below is bit for bit the vertical wall's (x * 1 + y * 0 = x).
+  double cos_l = 1, sin_l = 0, cos_r = 1, sin_r = 0;
+
+  /// Signed distance of a centre (x, y) from the left and right faces (positive inside).
+  double left_distance(double x, double y) const { return x * cos_l + (y - y_floor) * sin_l; }
+  double right_distance(double x, double y) const { return (width - x) * cos_r + (y - y_floor) * sin_r; }
 };
 
 /// Per-particle tangential spring elongation for each wall (empty when no history is kept) and the

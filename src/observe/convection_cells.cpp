@@ -58,6 +58,7 @@ void ConvectionCells::make_grid(const Frame& f) {
     H_ = p95_top(f), H_source_ = "first_frame_p95_particle_top";
   }
   band_.begin(ctx_.width, d, H_, ctx_.measure_cycles);
+  if (ctx_.scene) band_.set_walls(side_wall_frame(ctx_.scene->container, Wall::Left), side_wall_frame(ctx_.scene->container, Wall::Right));
 }
 
 void ConvectionCells::add_segment(int b, double x0, double y0, double x1, double y1) {

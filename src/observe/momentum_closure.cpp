@@ -9,6 +9,7 @@ void MomentumClosure::begin(const RunContext& ctx) {
   const int bins = bins_;
   *this = MomentumClosure(bins);
   ctx_ = ctx;
+  if (ctx.scene) left_ = side_wall_frame(ctx.scene->container, Wall::Left), right_ = side_wall_frame(ctx.scene->container, Wall::Right);
   spc_ = ctx.steps_per_cycle;
   cycles_ = ctx.measure_cycles;
   applicable_ = spc_ > 0 && cycles_ > 0 && ctx.bed_mass * ctx.gravity > 0 && bins_ > 0;
@@ -34,15 +35,17 @@ void MomentumClosure::on_step(const StepSample& s) {
   impulse_[s.cycle] += (F.fy + L.fy + R.fy) * ctx_.dt;
   ++steps_seen_[s.cycle];
   const int b = phase_bin_of_step(s.step_in_cycle, spc_, bins_);
-  side_t_[b] += std::abs(L.fy) + std::abs(R.fy);
-  side_n_[b] += std::abs(L.fx) + std::abs(R.fx);
+  // The Coulomb check is in each wall's own frame (along and normal to a leaning wall).
+  const double lt = along(left_, L), ln = normal(left_, L), rt = along(right_, R), rn = normal(right_, R);
+  side_t_[b] += std::abs(lt) + std::abs(rt);
+  side_n_[b] += std::abs(ln) + std::abs(rn);
   floor_t_[b] += std::abs(F.fx);
   floor_n_[b] += std::abs(F.fy);
   ++bin_count_[b];
   // Per-step ratios, where the normal load is not negligible (diagnostic only).
   const double small = 1e-3 * ctx_.bed_mass * ctx_.gravity;
-  for (const WallLoad* w : {&L, &R})
-    if (std::abs(w->fx) > small) max_step_side_ = std::max(max_step_side_, std::abs(w->fy) / std::abs(w->fx));
+  for (const auto& [t, n] : {std::pair{lt, ln}, std::pair{rt, rn}})
+    if (std::abs(n) > small) max_step_side_ = std::max(max_step_side_, std::abs(t) / std::abs(n));
   if (std::abs(F.fy) > small) max_step_floor_ = std::max(max_step_floor_, std::abs(F.fx) / std::abs(F.fy));
 }
 

@@ -15,6 +15,7 @@
 #include "observe/block_stats.h"
 #include "observe/observer.h"
 #include "observe/phase_bins.h"
+#include "backend/side_wall_frame.h"
 
 namespace shaker {
 
@@ -36,6 +37,7 @@ class MomentumClosure : public Observer {
  private:
   int bins_;
   RunContext ctx_;
+  SideWallFrame left_ = side_wall_frame(ContainerSpec{}, Wall::Left), right_ = side_wall_frame(ContainerSpec{}, Wall::Right);
   bool applicable_ = false;
   long spc_ = 0, cycles_ = 0;
   std::vector<double> impulse_;   ///< [cycle] sum of F_y dt (floor + side walls)

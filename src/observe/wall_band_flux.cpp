@@ -8,6 +8,7 @@ namespace shaker {
 void WallBandFlux::begin(double W, double d, double H, long cycles) {
   *this = WallBandFlux();
   W_ = W;
+  left_ = SideWallFrame{}, right_ = SideWallFrame{-1, 0, 0, 1, W};
   band_ = kBandWidthOverD * d;
   y_lo_ = kDepthLowOverH * H;
   y_hi_ = kDepthHighOverH * H;
@@ -25,7 +26,7 @@ void WallBandFlux::add(long cycle, double x0, double y0, double dy) {
   if (!(y0 >= y_lo_ && y0 < y_hi_)) return;
   const int r = std::min(rows_ - 1, static_cast<int>((y0 - y_lo_) / row_));
   row_n_[r] += 1, row_dy_[r] += dy;
-  const int side = x0 < band_ ? 0 : x0 > W_ - band_ ? 1 : -1;
+  const int side = left_.distance(x0, y0) < band_ ? 0 : right_.distance(x0, y0) < band_ ? 1 : -1;
   if (side >= 0) band_n_[side][r] += 1, band_dy_[side][r] += dy;
 }
 

@@ -5,7 +5,8 @@
 // height (the bed's compaction, which moves every particle down alike), per cycle, with the block
 // interval of docs/observables.md section 1.
 //
-// Band: the kBandWidthOverD mean diameters next to the wall, start heights from kDepthLowOverH to
+// Band: the kBandWidthOverD mean diameters next to the wall (measured normal to it, so the band
+// of a leaning wall leans with it), start heights from kDepthLowOverH to
 // kDepthHighOverH of the settled height H (away from the floor layer and the fluid surface).
 // Heights are compared in rows of kRowOverD diameters. "down" when the 95 % interval of the
 // relative displacement lies below zero, "up" when above, "none" otherwise: no extremum is
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "observe/block_stats.h"
+#include "backend/side_wall_frame.h"
 
 namespace shaker {
 
@@ -34,6 +36,8 @@ class WallBandFlux {
 
   /// W: container width, d: mean diameter, H: settled height (all m); cycles: measured cycles.
   void begin(double W, double d, double H, long cycles);
+  /// The side walls' frames, for a container whose walls lean (after begin; default: vertical walls at 0 and W).
+  void set_walls(const SideWallFrame& left, const SideWallFrame& right) { left_ = left, right_ = right; }
   /// One particle's one-cycle displacement in cycle `cycle`, start (x0, y0) in the container frame.
   void add(long cycle, double x0, double y0, double dy);
   /// Closes a cycle after all its displacements were added.
@@ -46,6 +50,7 @@ class WallBandFlux {
   double depth_high() const { return y_hi_; }
 
  private:
+  SideWallFrame left_, right_;
   double W_ = 0, band_ = 0, y_lo_ = 0, y_hi_ = 0, row_ = 0;
   int rows_ = 0;
   std::vector<double> row_n_, row_dy_;          ///< the open cycle, per row: all particles

@@ -11,6 +11,7 @@ void WallShear::begin(const RunContext& ctx) {
   const int bins = bins_;
   *this = WallShear(bins);
   ctx_ = ctx;
+  if (ctx.scene) left_frame_ = side_wall_frame(ctx.scene->container, Wall::Left), right_frame_ = side_wall_frame(ctx.scene->container, Wall::Right);
   spc_ = ctx.steps_per_cycle;
   cycles_ = ctx.measure_cycles;
   applicable_ = spc_ > 0 && cycles_ > 0 && bins_ > 0;
@@ -75,8 +76,10 @@ void WallShear::on_step(const StepSample& s) {
   if (!applicable_ || !s.loads || s.cycle < 0 || s.cycle >= cycles_) return;
   motion_.on_step(s);
   const WallLoads& l = *s.loads;
-  const double ft = l[Wall::Left].fy + l[Wall::Right].fy;
-  const double fn = std::abs(l[Wall::Left].fx) + std::abs(l[Wall::Right].fx);
+  // Along each wall, positive up it (the lab's fy for a vertical wall), and normal to it.
+  const double ft_l = along(left_frame_, l[Wall::Left]), ft_r = along(right_frame_, l[Wall::Right]);
+  const double ft = ft_l + ft_r;
+  const double fn = std::abs(normal(left_frame_, l[Wall::Left])) + std::abs(normal(right_frame_, l[Wall::Right]));
   const long c = s.cycle;
   const int b = phase_bin_of_step(s.step_in_cycle, spc_, bins_);
   const std::size_t k = static_cast<std::size_t>(c) * bins_ + b;
@@ -84,7 +87,7 @@ void WallShear::on_step(const StepSample& s) {
   const double dt = ctx_.dt;
   (ft < 0 ? down_[c] : up_[c]) += std::abs(ft) * dt;
   net_[c] += ft * dt;
-  left_[c] += l[Wall::Left].fy * dt, right_[c] += l[Wall::Right].fy * dt;
+  left_[c] += ft_l * dt, right_[c] += ft_r * dt;
   const int w = static_cast<int>(motion_.window());
   win_steps_[c * kBedWindows + w] += 1;
   win_imp_[c * kBedWindows + w] += ft * dt;

@@ -1,10 +1,11 @@
 #pragma once
-// Fig. 4: the total vertical (tangential) force of both side walls on the bed against phase, and
-// what it adds up to per cycle (docs/observables.md, "wall_shear").
+// Fig. 4: the total tangential force of both side walls on the bed against phase, and what it adds
+// up to per cycle (docs/observables.md, "wall_shear").
 //
-// Per step, F_t = loads[Left].fy + loads[Right].fy (positive = upward on the bed) and
-// F_n = |loads[Left].fx| + |loads[Right].fx|. Phase profiles are bin means over steps and cycles
-// (72 bins of 5 degrees). Per cycle: impulse_down = -sum(min(F_t, 0)) dt, impulse_up =
+// Per step, F_t = the sum over both side walls of the load along the wall, positive up it (for a
+// vertical wall loads[w].fy, positive = upward on the bed), and F_n = the sum of the loads' normal
+// magnitudes (|loads[w].fx| for a vertical wall); backend/side_wall_frame.h has the frames.
+// Phase profiles are bin means over steps and cycles (72 bins of 5 degrees). Per cycle: impulse_down = -sum(min(F_t, 0)) dt, impulse_up =
 // sum(max(F_t, 0)) dt, net = sum(F_t) dt / T (the cycle-mean force), and the net split by the bed
 // windows of BedMotion (flight / impact / rest), each a contribution to the cycle-mean force.
 // The same split is also given by fixed phase windows (each phase bin assigned to the event window
@@ -18,6 +19,7 @@
 #include "observe/bed_motion.h"
 #include "observe/block_stats.h"
 #include "observe/observer.h"
+#include "backend/side_wall_frame.h"
 #include "observe/phase_bins.h"
 
 namespace shaker {
@@ -38,6 +40,8 @@ class WallShear : public Observer {
  private:
   int bins_;
   RunContext ctx_;
+  SideWallFrame left_frame_ = side_wall_frame(ContainerSpec{}, Wall::Left);
+  SideWallFrame right_frame_ = side_wall_frame(ContainerSpec{}, Wall::Right);
   bool applicable_ = false;
   long spc_ = 0, cycles_ = 0;
   BedMotion motion_;

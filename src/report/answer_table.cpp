@@ -26,8 +26,12 @@ std::string edge_robust(const ResultSet& rs, int c, int p, const std::string& wi
 /// "P15: W/d 50, f 20 Hz, Γ 1.61, μ_pw 1, μ_pp 1": the point and the facts that tell the rows apart.
 std::string scene_label(const ScenePoint& pt) {
   const SceneFacts& f = pt.facts;
+  std::string lean;
+  if (f.tilt_left_deg != 0 || f.tilt_right_deg != 0)
+    lean = f.tilt_left_deg == f.tilt_right_deg ? ", walls lean " + fmt(f.tilt_left_deg) + "°"
+                                               : ", walls lean " + fmt(f.tilt_left_deg) + "°/" + fmt(f.tilt_right_deg) + "°";
   return pt.name + ": W/d " + fmt(f.W_over_d) + ", f " + fmt(f.frequency_hz) + " Hz, Γ " + fmt(f.gamma) + ", μ_pw " +
-         fmt(f.mu_pw) + ", μ_pp " + fmt(f.mu_pp);
+         fmt(f.mu_pw) + ", μ_pp " + fmt(f.mu_pp) + lean;
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -115,6 +117,82 @@ std::string overlay(const std::vector<std::pair<int, Profile>>& profiles, const 
   return plot.str();
 }
 
+/// The fixed phase windows of one configuration at a point: per 5-degree bin the event window
+/// (0 flight, 1 impact, 2 rest) that holds most of its steps, summed over the seeds' wall_shear.csv
+/// (docs/observables.md, wall_shear). The reference configuration's when it ran the point, so every
+/// configuration's profile is drawn against the same windows.
+struct PhaseWindows {
+  std::vector<double> phase;  ///< bin centres (deg)
+  std::vector<int> window;
+  int config = -1;
+};
+
+PhaseWindows common_windows(const ResultSet& rs, int p) {
+  std::vector<int> order;
+  if (rs.reference >= 0) order.push_back(rs.reference);
+  for (int c = 0; c < static_cast<int>(rs.configs.size()); ++c)
+    if (c != rs.reference) order.push_back(c);
+  for (int c : order) {
+    if (!rs.has(c, p)) continue;
+    std::vector<double> phase;
+    std::vector<std::array<double, 3>> sum;
+    for (int i : rs.runs_at(c, p)) {
+      std::ifstream in(rs.runs[static_cast<std::size_t>(i)].dir() / "wall_shear.csv");
+      std::string line;
+      if (!std::getline(in, line)) continue;
+      std::vector<std::string> head;
+      std::stringstream hs(line);
+      for (std::string f; std::getline(hs, f, ',');) head.push_back(f);
+      auto col = [&](const std::string& n) { return static_cast<int>(std::find(head.begin(), head.end(), n) - head.begin()); };
+      const int cp = col("phase_deg"), cw[3] = {col("flight_fraction"), col("impact_fraction"), col("rest_fraction")};
+      if (cp >= static_cast<int>(head.size()) || cw[0] >= static_cast<int>(head.size()) ||
+          cw[1] >= static_cast<int>(head.size()) || cw[2] >= static_cast<int>(head.size()))
+        continue;
+      std::vector<double> ph;
+      std::vector<std::array<double, 3>> fr;
+      while (std::getline(in, line)) {
+        std::vector<double> v;
+        std::stringstream ls(line);
+        for (std::string f; std::getline(ls, f, ',');) v.push_back(std::strtod(f.c_str(), nullptr));
+        if (v.size() < head.size()) break;
+        ph.push_back(v[static_cast<std::size_t>(cp)]);
+        fr.push_back({v[static_cast<std::size_t>(cw[0])], v[static_cast<std::size_t>(cw[1])], v[static_cast<std::size_t>(cw[2])]});
+      }
+      if (phase.empty()) phase = ph, sum.assign(ph.size(), {0, 0, 0});
+      if (ph.size() != phase.size()) continue;
+      for (std::size_t k = 0; k < ph.size(); ++k)
+        for (int w = 0; w < 3; ++w) sum[k][static_cast<std::size_t>(w)] += fr[k][static_cast<std::size_t>(w)];
+    }
+    if (phase.size() < 2) continue;
+    PhaseWindows out;
+    out.phase = phase, out.config = c;
+    for (const auto& f : sum) {
+      const double most = std::max({f[0], f[1], f[2]});
+      out.window.push_back(!(most > 0) ? -1 : f[1] == most ? 1 : f[0] == most ? 0 : 2);
+    }
+    return out;
+  }
+  return {};
+}
+
+/// gnuplot rectangles behind the curves for the flight (blue) and impact (orange) bins of `w`.
+std::string window_shading(const PhaseWindows& w) {
+  std::ostringstream s;
+  if (w.phase.size() < 2) return "";
+  const double half = 0.5 * (w.phase[1] - w.phase[0]);
+  int id = 1;
+  for (std::size_t k = 0; k < w.window.size();) {
+    const int win = w.window[k];
+    std::size_t e = k;
+    while (e + 1 < w.window.size() && w.window[e + 1] == win) ++e;
+    if (win == 0 || win == 1)
+      s << "set object " << id++ << " rect from " << w.phase[k] - half << ", graph 0 to " << w.phase[e] + half
+        << ", graph 1 behind fc rgb '" << (win == 0 ? "#c6dbef" : "#fdd0a2") << "' fs solid 0.55 noborder\n";
+    k = e + 1;
+  }
+  return s.str();
+}
+
 }  // namespace
 
 Figure phase_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputFile>& files) {
@@ -177,18 +255,24 @@ Figure phase_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputFi
       cont.emplace_back(c, it->second[2]);
       ons.emplace_back(c, it->second[3]);
     }
+    const PhaseWindows windows = common_windows(rs, p);
+    const std::string shading = window_shading(windows);
     {
       Panel panel;
       panel.title = pn + ": side-wall tangential force";
+      const std::string plot_title = panel.title;
+      if (!shading.empty())
+        panel.title += "; shaded: flight (blue) and impact (orange), the fixed phase windows of " +
+                       rs.configs[static_cast<std::size_t>(windows.config)].label;
       std::vector<std::pair<std::string, std::string>> data;
       std::string plot = overlay(force, rs, "t", data);
       if (plot.empty()) {
         panel.skipped = "no tangential-force profile";
       } else {
         std::ostringstream s;
-        s << "set title " << gp_quote(panel.title) << "\nset xlabel 'phase φ [deg] (container y = a sin φ)'\n"
+        s << "set title " << gp_quote(plot_title) << "\nset xlabel 'phase φ [deg] (container y = a sin φ)'\n"
           << "set ylabel 'F_t / (M g)  (positive: upward on the bed)'\nset xrange [0:360]\nset xtics 45\n"
-          << "set key below\nset xzeroaxis lt -1\n" << mean_range(force) << "plot " << plot << "\n";
+          << "set key below\nset xzeroaxis lt -1\n" << shading << mean_range(force) << "plot " << plot << "\n";
         std::string err;
         auto svg = gp.render(s.str(), data, 640, 440, &err);
         if (svg) panel.svg = inline_svg(*svg, "f4t" + std::to_string(p) + "_");

@@ -1,6 +1,7 @@
 #include "report/fig_sweeps.h"
 
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "results/format.h"
@@ -17,6 +18,7 @@ struct Axis {
   std::string guide;  ///< gnuplot expression of the paper's value (drawn dashed), may be empty
   std::string guide_title;
   bool lines = true;  ///< join a series' points (only when its x values are distinct)
+  std::string key = "top left";  ///< where the legend sits (gnuplot "set key" position)
 };
 
 /// One panel: each series with error bars (yerrorlines), in its configuration's colour.
@@ -52,7 +54,7 @@ Panel plot_axis(const Axis& a, const std::string& id, const Gnuplot& gp) {
   if (!a.guide.empty()) plot << ", " << a.guide << " with lines dt 2 lc rgb '#777777' title " << gp_quote(a.guide_title);
   std::ostringstream s;
   s << "set title " << gp_quote(a.panel) << "\nset xlabel " << gp_quote(a.xlabel) << "\nset ylabel " << gp_quote(a.ylabel)
-    << "\nset key top left box opaque\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n" << plot.str() << "\n";
+    << "\nset key " << a.key << " box opaque\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n" << plot.str() << "\n";
   std::string err;
   auto svg = gp.render(s.str(), data, 560, 400, &err);
   if (svg) panel.svg = inline_svg(*svg, id + "_");
@@ -61,6 +63,39 @@ Panel plot_axis(const Axis& a, const std::string& id, const Gnuplot& gp) {
 }
 
 std::string alpha_text(const ResultSet& rs, int p) { return csv_num(rs.points[static_cast<std::size_t>(p)].facts.alpha()); }
+
+/// The first angle above 0 at which y(θ) reaches `level` going outward, by linear interpolation
+/// between the neighbouring measured angles; NaN when it does not within the range. `pick` reads
+/// the value, the lower or the upper bound of a point.
+double first_crossing(const Series& s, double level, const std::function<double(const Combined&)>& pick) {
+  const SeriesPoint* prev = nullptr;
+  for (const auto& p : s.points) {
+    if (!(p.x >= 0) || !p.y.defined()) continue;
+    const double y = pick(p.y);
+    if (!std::isfinite(y)) continue;
+    if (prev) {
+      const double y0 = pick(prev->y);
+      if ((y0 - level) * (y - level) <= 0 && y0 != y) return prev->x + (level - y0) / (y - y0) * (p.x - prev->x);
+    }
+    prev = &p;
+  }
+  return kNaN;
+}
+
+/// "3.4 [2.9, 3.9]°" from the crossings of the value and of the two bounds (the interval is the
+/// range of the bounds' crossings; an open end when a bound does not cross within the range).
+std::string crossing_text(const Series& s, double level) {
+  const double v = first_crossing(s, level, [](const Combined& c) { return c.value; });
+  if (!std::isfinite(v)) return "none in the range";
+  const double a = first_crossing(s, level, [](const Combined& c) { return c.has_interval() ? c.lo : kNaN; });
+  const double b = first_crossing(s, level, [](const Combined& c) { return c.has_interval() ? c.hi : kNaN; });
+  auto end = [](double x, const char* open) { return std::isfinite(x) ? fmt(x) : std::string(open); };
+  double lo = std::isfinite(a) && std::isfinite(b) ? std::min(a, b) : std::isfinite(a) ? a : b;
+  double hi = std::isfinite(a) && std::isfinite(b) ? std::max(a, b) : kNaN;
+  if (std::isfinite(lo)) lo = std::min(lo, v);  // noisy bounds need not bracket the value's crossing
+  if (std::isfinite(hi)) hi = std::max(hi, v);
+  return fmt(v) + "° [" + end(lo, "0") + ", " + end(hi, "beyond the range") + "]";
+}
 
 }  // namespace
 
@@ -160,6 +195,94 @@ Figure amplitude_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<Outp
     }
     fig.panels.push_back(plot_axis(*a, a == &amp ? "f3a" : "f3v", gp));
   }
+  return fig;
+}
+
+Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputFile>& files) {
+  Figure fig;
+  fig.id = "inclined";
+  fig.title = "Inclined side walls: wall-band displacement and side-wall drag against the walls' lean";
+  auto tilt = [&](int, int p) { return rs.points[static_cast<std::size_t>(p)].facts.tilt_deg(); };
+  const Quantity net = block_quantity("wall_shear", "net_tangential_N");
+  Axis band{"signed wall-band displacement against the lean", "lean of both side walls θ [deg] (positive: outward)",
+            "band displacement, relative to its rows [d/cycle] (< 0: down)",
+            sweep_series(rs, wall_tilt_fields(), tilt,
+                         [&](int c, int p) { return wall_mean(rs, c, p, "band_dy_rel_over_d_per_cycle"); }),
+            "0", "zero"};
+  Axis drag{"net side-wall drag against the lean", "lean of both side walls θ [deg] (positive: outward)",
+            "net force along the walls / M g (< 0: down on the bed)",
+            sweep_series(rs, wall_tilt_fields(), tilt, [&](int c, int p) { return combined_over_weight(rs, c, p, net); }),
+            "0", "zero"};
+  Csv csv({"configuration", "point", "tilt_deg", "band_left_d_per_cycle", "band_left_lo", "band_left_hi", "band_right_d_per_cycle",
+           "band_right_lo", "band_right_hi", "direction_left", "direction_right", "net_drag_over_Mg", "net_drag_lo",
+           "net_drag_hi", "down_up_ratio", "measured_H_over_d", "compaction_share_left_per_cycle", "onsets_total_per_cycle",
+           "onsets_rising_per_cycle", "onsets_falling_per_cycle", "onsets_impact_per_cycle", "onsets_resting_per_cycle",
+           "seeds", "cycles"});
+  for (const auto& s : band.series)
+    for (const auto& p : s.points) {
+      const int c = s.config, q = p.point;
+      const Combined l = combined(rs, c, q, wall_quantity(Wall::Left, "band_dy_rel_over_d_per_cycle"));
+      const Combined r = combined(rs, c, q, wall_quantity(Wall::Right, "band_dy_rel_over_d_per_cycle"));
+      const Combined d = combined_over_weight(rs, c, q, net);
+      auto value = [&](const Quantity& qq) { return csv_num(combined(rs, c, q, qq).value); };
+      csv.row({rs.configs[static_cast<std::size_t>(c)].label, rs.points[static_cast<std::size_t>(q)].name, csv_num(p.x),
+               csv_num(l.value), csv_num(l.lo), csv_num(l.hi), csv_num(r.value), csv_num(r.lo), csv_num(r.hi),
+               combined_direction(rs, c, q, Wall::Left), combined_direction(rs, c, q, Wall::Right), csv_num(d.value),
+               csv_num(d.lo), csv_num(d.hi), value(block_quantity("wall_shear", "down_up_ratio")),
+               csv_num(measured_H_over_d(rs, c, q)), value(wall_quantity(Wall::Left, "compaction_share_per_cycle")),
+               value(block_quantity("wall_contacts", "onsets_total_per_cycle")),
+               value(block_quantity("wall_contacts", "onsets_rising_per_cycle")),
+               value(block_quantity("wall_contacts", "onsets_falling_per_cycle")),
+               value(block_quantity("wall_contacts", "onsets_impact_per_cycle")),
+               value(block_quantity("wall_contacts", "onsets_resting_per_cycle")), std::to_string(l.seeds), csv_num(l.cycles)});
+    }
+  files.push_back({"inclined_walls.csv", csv.str()});
+  fig.csv_files = {"inclined_walls.csv"};
+  // Where the rolls stop or reverse, per series with a vertical-wall point and an outward lean.
+  Table angles;
+  angles.caption = "Where the wall-band flow stops or reverses as the walls lean outward (θ > 0): the first lean at "
+                   "which the wall-mean band displacement reaches a tenth of its vertical-wall value (the rolls stop), "
+                   "by linear interpolation between neighbouring measured leans, the interval where its 95 % bounds "
+                   "cross the same level (only where the vertical wall's interval excludes zero); the first measured "
+                   "lean whose interval lies wholly above zero (a reversal: up at the walls); and the lean at which the "
+                   "net side-wall drag changes sign.";
+  angles.header = {"configuration", "band at θ = 0 [d/cycle]", "stops (a tenth) at", "reverses at", "drag changes sign at",
+                   "leans measured"};
+  for (const auto& s : band.series) {
+    const SeriesPoint* zero = nullptr;
+    int outward = 0;
+    for (const auto& p : s.points) {
+      if (p.x == 0 && p.y.defined()) zero = &p;
+      outward += p.x > 0;
+    }
+    if (!zero || !outward) continue;
+    const Series* d = nullptr;
+    for (const auto& ds : drag.series)
+      if (ds.config == s.config && ds.family == s.family) d = &ds;
+    std::string reverses = "none in the range";
+    for (const auto& p : s.points)
+      if (p.x > 0 && p.y.has_interval() && p.y.lo * zero->y.value < 0 && p.y.hi * zero->y.value < 0) {
+        reverses = fmt(p.x) + "°";
+        break;
+      }
+    const bool flows = zero->y.has_interval() && zero->y.lo * zero->y.hi > 0;
+    angles.rows.push_back({s.label, fmt_interval(zero->y),
+                           flows ? crossing_text(s, 0.1 * zero->y.value) : "no flow at θ = 0 (interval contains 0)", reverses,
+                           d ? crossing_text(*d, 0.0) : "n/a", std::to_string(s.points.size())});
+  }
+  if (!angles.rows.empty()) fig.tables.push_back(angles);
+  fig.caption = "Both side walls leaning by θ from the vertical (positive outward: the container wider at the top; the floor "
+                "keeps its width), Table 1 otherwise. Left: the wall-band displacement (docs/observables.md, convection), the "
+                "mean of the two walls, negative when the particles at the walls go down; right: the net force of both walls "
+                "along them, in bed weights. Error bars: 95 % intervals. inclined_walls.csv adds each wall, the directions, "
+                "the bed's measured depth, its compaction and the wall-collision onsets by window.";
+  if (band.series.empty()) {
+    fig.empty_reason = "no runs for this figure (no configuration has a sweep of the side walls' lean)";
+    return fig;
+  }
+  band.key = drag.key = "bottom right";  // the curves run from the lower left to near zero on the right
+  fig.panels.push_back(plot_axis(band, "fia", gp));
+  fig.panels.push_back(plot_axis(drag, "fib", gp));
   return fig;
 }
 

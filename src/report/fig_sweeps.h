@@ -16,5 +16,8 @@ namespace shaker::report {
 Figure width_depth_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputFile>& files);
 /// Fig. 3 (amplitude and velocity panels); writes fig3_amplitude.csv into `files`.
 Figure amplitude_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputFile>& files);
+/// Inclined side walls: the signed wall-band displacement and the net side-wall drag against the
+/// walls' lean, per configuration; writes inclined_walls.csv (with what the bed does at each angle).
+Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputFile>& files);
 
 }  // namespace shaker::report

@@ -142,6 +142,7 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
   rc.figures.push_back(displacement_figure(rs, gp, files));
   rc.figures.push_back(width_depth_figure(rs, gp, files));
   rc.figures.push_back(amplitude_figure(rs, gp, files));
+  rc.figures.push_back(inclined_walls_figure(rs, gp, files));
   rc.figures.push_back(phase_figure(rs, gp, files));
   rc.work_precision = work_precision_section(rs, gp, files);
   rc.stability = stability_section(rs, files);

@@ -38,6 +38,16 @@ json point_spec_of(const json& source, const json& record) {
   for (const auto& block : backend_block_names()) p.erase(block);
   // A generated bed given as "count" or as "bed_depth_over_d" is the same scene when the resolved
   // particle count is the same: key it by that count, so the two spellings meet at one point.
+  // Side walls leaning by 0 degrees are the vertical container: the same point as a spec without a lean.
+  if (p.contains("container") && p["container"].is_object() && p["container"].contains("wall_tilt_deg")) {
+    const json& t = p["container"]["wall_tilt_deg"];
+    bool zero = t.is_number() && t.get<double>() == 0;
+    if (t.is_object()) {
+      zero = true;
+      for (const auto& [k, v] : t.items()) zero = zero && v.is_number() && v.get<double>() == 0;
+    }
+    if (zero) p["container"].erase("wall_tilt_deg");
+  }
   if (p.contains("particles") && p["particles"].is_object() && !p["particles"].contains("list") &&
       record.contains("particles") && record["particles"].is_number_integer()) {
     p["particles"].erase("bed_depth_over_d");

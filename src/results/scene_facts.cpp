@@ -27,6 +27,8 @@ SceneFacts scene_facts(const nlohmann::json& spec, const nlohmann::json& result)
       f.gamma = 0;
     }
     f.mu_pw = s.materials.pw.mu;
+    f.tilt_left_deg = s.container.tilt_left * 180 / std::numbers::pi;
+    f.tilt_right_deg = s.container.tilt_right * 180 / std::numbers::pi;
     f.mu_pp = s.materials.pp.mu;
     if (s.materials.pp.restitution) f.restitution = *s.materials.pp.restitution;
   } catch (const std::exception& e) {

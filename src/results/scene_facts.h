@@ -24,6 +24,9 @@ struct SceneFacts {
   double gamma = kNaN;            ///< a (2 pi f)^2 / g
   double mu_pw = kNaN, mu_pp = kNaN;
   double restitution = kNaN;      ///< particle-particle restitution: given, else the resolved mean pair's
+  double tilt_left_deg = kNaN, tilt_right_deg = kNaN;  ///< side walls' lean from the vertical, positive outward
+  /// Both side walls lean by the same angle (deg), NaN otherwise.
+  double tilt_deg() const { return tilt_left_deg == tilt_right_deg ? tilt_left_deg : kNaN; }
   /// Container aspect ratio α = H/W from the nominal depth.
   double alpha() const { return H_nominal_over_d / W_over_d; }
 };

@@ -32,6 +32,10 @@ const std::vector<std::string>& friction_fields() {
   static const std::vector<std::string> f = {"/materials/particle_wall/mu", "/materials/particle_particle/mu"};
   return f;
 }
+const std::vector<std::string>& wall_tilt_fields() {
+  static const std::vector<std::string> f = {"/container/wall_tilt_deg"};
+  return f;
+}
 const std::vector<std::string>& restitution_fields() {
   static const std::vector<std::string> f = {"/materials/particle_particle/restitution", "/materials/particle_particle/nu_n",
                                              "/materials/particle_wall/restitution", "/materials/particle_wall/nu_n"};

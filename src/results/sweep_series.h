@@ -52,5 +52,6 @@ std::vector<std::string> amplitude_frequency_fields();
 const std::vector<std::string>& wall_friction_fields();
 const std::vector<std::string>& friction_fields();   ///< particle-wall and particle-particle friction
 const std::vector<std::string>& restitution_fields();
+const std::vector<std::string>& wall_tilt_fields();  ///< the side walls' lean
 
 }  // namespace shaker::report

@@ -41,13 +41,17 @@ struct ParticleSpec {
   double d_mean() const;            ///< mean diameter (m): (d_min+d_max)/2, or the list's mean
 };
 
-/// The container: a floor at y = 0 and vertical side walls at x = 0 and x = width,
-/// all moving together vertically as y_c(t). Walls are rigid planes.
+/// The container: a floor at y = 0 and side walls through the floor's ends (x = 0 and x = width),
+/// all moving together vertically as y_c(t). Walls are rigid planes. A side wall may lean by an
+/// angle from the vertical, positive outward (the container wider at the top); the floor keeps its
+/// width (backend/side_wall_frame.h has the walls' normals and the width at a height).
 struct ContainerSpec {
   bool present = true;
-  double width = 0.05;          ///< inner width W (m)
-  double wall_height = 0.1;     ///< height of the side walls above the floor (m)
+  double width = 0.05;          ///< inner width W of the floor (m)
+  double wall_height = 0.1;     ///< vertical height of the side walls' top above the floor (m)
   bool floor = true, left = true, right = true;
+  double tilt_left = 0, tilt_right = 0;  ///< rad from the vertical, positive outward
+  bool tilted() const { return tilt_left != 0 || tilt_right != 0; }
 };
 
 /// Vertical container motion y_c = a sin(2 pi f tau), tau counted from the end of settling.

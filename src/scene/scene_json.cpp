@@ -8,6 +8,8 @@
 
 #include "contact/contact_model.h"
 #include "scene/json_object.h"
+#include "scene/packing.h"
+#include "scene/side_wall_frame.h"
 #include "scene/strict_json.h"
 #include "scene/time_step_limits.h"
 #include "util/spec_error.h"
@@ -107,6 +109,8 @@ namespace {
 const Range kPos = Range::positive();
 /// Most particles a scene may have (/particles/count), and so most particle diameters across its container.
 constexpr double kMaxParticles = 1e7;
+/// Steepest lean of a side wall from the vertical (degrees): beyond it a wall is nearly a floor or a roof.
+constexpr double kMaxWallTiltDeg = 75;
 
 std::string text_of(double v) {
   std::ostringstream t;
@@ -171,6 +175,29 @@ void parse_particles(JsonObject o, Scene& s) {
   o.finish();
 }
 
+/// container.wall_tilt_deg: one angle for both side walls, or {"left": a, "right": b}; degrees
+/// from the vertical, positive outward.
+void parse_wall_tilt(JsonObject& o, ContainerSpec& c) {
+  const json* t = o.raw("wall_tilt_deg");
+  if (!t) return;
+  const std::string path = o.path_of("wall_tilt_deg");
+  const Range r = Range::closed(-kMaxWallTiltDeg, kMaxWallTiltDeg);
+  double left = 0, right = 0;
+  if (t->is_number()) {
+    left = right = t->get<double>();
+    if (!r.contains(left)) throw SpecError(path, "must be " + r.text() + " (degrees from the vertical, positive outward), got " + t->dump());
+  } else if (t->is_object()) {
+    JsonObject to(*t, path);
+    left = to.number("left", r, 0.0), right = to.number("right", r, 0.0);
+    to.finish();
+  } else {
+    throw SpecError(path, "expected a number (degrees, both side walls) or {\"left\": deg, \"right\": deg}, got " + json_type_name(*t));
+  }
+  if (left != 0 && !c.left) throw SpecError(path, "tilts the left wall, which container.walls leaves out");
+  if (right != 0 && !c.right) throw SpecError(path, "tilts the right wall, which container.walls leaves out");
+  c.tilt_left = left * M_PI / 180, c.tilt_right = right * M_PI / 180;
+}
+
 void parse_container(JsonObject o, Scene& s, double d) {
   ContainerSpec& c = s.container;
   std::string w = o.one_of({"width", "width_over_d"});
@@ -200,10 +227,23 @@ void parse_container(JsonObject o, Scene& s, double d) {
       else throw SpecError(path + "/" + std::to_string(i), "unknown wall " + wj.dump() + " (allowed: floor, left, right)");
     }
   }
+  parse_wall_tilt(o, c);
   o.finish();
-  if (c.width <= s.particles.d_max)
+  // Walls leaning outward widen the container above a narrow floor (a V): it must be wider than
+  // the largest particle somewhere below the walls' top.
+  if (c.width <= s.particles.d_max && !(c.left && c.right && width_at(c, c.wall_height) > s.particles.d_max))
     throw SpecError(o.path_of(w), "container narrower than the largest particle (" + std::to_string(c.width) +
                                       " m <= d_max " + std::to_string(s.particles.d_max) + " m)");
+  // Walls leaning inward meet above the floor; the container must stay wider than the largest
+  // particle up to the walls' top.
+  if (c.left && c.right && width_at(c, c.wall_height) <= s.particles.d_max && c.width > s.particles.d_max) {
+    const double meet = c.width / -(std::tan(c.tilt_left) + std::tan(c.tilt_right));
+    throw SpecError(o.path_of("wall_tilt_deg"), "the walls lean inward so far that the container is narrower than the "
+                                                "largest particle below the walls' top (they meet " +
+                                                    text_of(meet / d) + " d above the floor, the walls are " +
+                                                    text_of(c.wall_height / d) + " d tall): lean them less or lower "
+                                                    "container.wall_height");
+  }
 }
 
 void parse_vibration(JsonObject o, Scene& s, double d) {
@@ -438,11 +478,17 @@ Scene parse_scene(const json& spec) {
     for (std::size_t i = 0; i < s.particles.list.size(); ++i) {
       const auto& p = s.particles.list[i];
       std::string path = "/particles/list/" + std::to_string(i);
-      if ((s.container.left && p.x - p.d / 2 < 0) || (s.container.right && p.x + p.d / 2 > s.container.width))
-        throw SpecError(path + "/x", "particle outside the container (x must be in [d/2, W - d/2])");
+      const ContainerSpec& c = s.container;
+      if ((c.left && side_wall_frame(c, true).distance(p.x, p.y) < p.d / 2) ||
+          (c.right && side_wall_frame(c, false).distance(p.x, p.y) < p.d / 2))
+        throw SpecError(path + "/x", c.tilted() ? "particle outside the container (its distance from each side wall must be >= d/2)"
+                                                : "particle outside the container (x must be in [d/2, W - d/2])");
       if (s.container.floor && p.y - p.d / 2 < 0) throw SpecError(path + "/y", "particle below the floor (y must be >= d/2)");
     }
   }
+  // A leaning wall changes how many lattice points a row holds: build the packing now, so that a
+  // container too narrow for the bed is refused here (naming the tilt), not when a backend starts.
+  if (s.container.present && s.container.tilted() && s.particles.list.empty()) initial_particles(s);
   check_time_step_limits(s);
   return s;
 }

@@ -30,6 +30,8 @@ nlohmann::json scene_to_json(const Scene& s) {
                       {"width_over_d", s.container.width / s.particles.d_mean()},
                       {"wall_height", s.container.wall_height},
                       {"walls", walls}};
+    if (s.container.tilted())
+      j["container"]["wall_tilt_deg"] = {{"left", s.container.tilt_left * 180 / M_PI}, {"right", s.container.tilt_right * 180 / M_PI}};
   }
   if (s.vibration.active()) {
     double w = 2 * M_PI * s.vibration.frequency;

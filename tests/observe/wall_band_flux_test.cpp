@@ -50,6 +50,36 @@ TEST(ObserveWallBand, PrescribedShearInTheBandsGivesItsDirectionAndSpeed) {
   EXPECT_NEAR(left.particles.value, 3 * 20, 6);
 }
 
+TEST(ObserveWallBand, TheBandOfALeaningWallLeansWithIt) {
+  // Walls leaning outward by 20 degrees; particles on a lattice inside the leaning container, those
+  // within 3 d of a face (measured along its normal) going down 0.05 d per cycle, the rest still.
+  ContainerSpec c;
+  c.width = W, c.tilt_left = c.tilt_right = 20 * M_PI / 180;
+  const SideWallFrame l = side_wall_frame(c, true), r = side_wall_frame(c, false);
+  std::vector<double> x, y;
+  for (double yy = 0.5 * d; yy < H; yy += d)
+    for (double xx = left_face_x(c, yy) + 0.5 * d; xx < right_face_x(c, yy) - 0.4 * d; xx += d) x.push_back(xx), y.push_back(yy);
+  const double v = 0.05 * d;
+  auto in_band = [&](double xx, double yy) { return l.distance(xx, yy) < 3 * d || r.distance(xx, yy) < 3 * d; };
+  WallBandFlux band, vertical;
+  band.begin(W, d, H, 40);
+  band.set_walls(l, r);
+  vertical.begin(W, d, H, 40);  // the same motion read with vertical walls at 0 and W
+  for (long cyc = 0; cyc < 40; ++cyc) {
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const double dy = in_band(x[i], y[i]) ? -v * (1 + 0.01 * static_cast<double>((i * 7 + cyc) % 5)) : 0.0;
+      band.add(cyc, x[i], y[i], dy), vertical.add(cyc, x[i], y[i], dy);
+    }
+    band.end_cycle(cyc), vertical.end_cycle(cyc);
+  }
+  EXPECT_EQ(band.reading(0).direction, "down");
+  EXPECT_EQ(band.reading(1).direction, "down");
+  // Every particle of the leaning band moves: its mean relative displacement is -v less the row
+  // mean (the band's share of the row); the vertical band at x < 3 d misses most of it up high.
+  EXPECT_LT(band.reading(0).dy_rel.value, -0.6 * v);
+  EXPECT_GT(vertical.reading(0).dy_rel.value, 0.8 * band.reading(0).dy_rel.value);
+}
+
 TEST(ObserveWallBand, UniformCompactionIsNotADirection) {
   int called = 0;
   for (std::uint32_t seed = 1; seed <= 40; ++seed) {

@@ -54,6 +54,10 @@ struct FakeRun {
   // Wall contacts.
   double rising = 320, rising_half = 15, falling = 85, falling_half = 4;
   bool displacement_csv = true;
+  // Wall band (both walls), absent when NaN.
+  double band = NAN, band_half = 0.01;
+  // wall_shear.csv beside the record (the per-bin window fractions the Fig. 4 shading reads), absent when empty.
+  std::string wall_shear_csv;
 
   nlohmann::json record() const {
     nlohmann::json s = spec;
@@ -64,6 +68,10 @@ struct FakeRun {
                            {"h_over_H", h / H}, {"J_over_w_d", J / w},
                            {"ci95", {{"J_per_cycle", ci(J, J_half)}, {"w_over_d", ci(w, w_half)}, {"h_over_d", ci(h, h_half)},
                                      {"h_over_H", ci(h / H, h_half / H)}, {"J_over_w_d", ci(J / w, J_half / w)}}}};
+    if (std::isfinite(band)) {
+      wall["band_dy_rel_over_d_per_cycle"] = band;
+      wall["ci95"]["band_dy_rel_over_d_per_cycle"] = ci(band, band_half);
+    }
     nlohmann::json shear = {
         {"applicable", true}, {"cycles", cycles}, {"bed_weight_N", 0.004},
         {"net_tangential_N", net}, {"impulse_down_Ns", down}, {"impulse_up_Ns", up}, {"down_up_ratio", down / up},
@@ -92,6 +100,7 @@ struct FakeRun {
   void write(const std::filesystem::path& dir) const {
     std::filesystem::create_directories(dir);
     write_json(dir / "result.json", record());
+    if (!wall_shear_csv.empty()) std::ofstream(dir / "wall_shear.csv") << wall_shear_csv;
     if (displacement_csv) {
       std::string csv = "ix,iy,x_m,y_m,n,dx_m,dy_m,se_dx_m,se_dy_m\n";
       for (int iy = 0; iy < 3; ++iy)

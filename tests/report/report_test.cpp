@@ -390,6 +390,65 @@ TEST(Report, SweepFiguresNeedASweep) {
   EXPECT_NEAR(std::stod(bin["tangential_over_Mg"]), -8e-4 / 0.004, 1e-12);
 }
 
+TEST(Report, InclinedWallsFigureFollowsTheLeanAndZeroLeanIsTheVerticalContainer) {
+  test::TempDir dir;
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  fx::FakeRun base;
+  base.band = -0.09;
+  base.write(dir / "runs" / "vertical");
+  fx::FakeRun zero = base;  // the same scene with the lean spelt out: the same point, a second seed
+  zero.spec["container"]["wall_tilt_deg"] = 0;
+  zero.seed = 2;
+  zero.write(dir / "runs" / "zero");
+  for (double t : {5.0, 10.0}) {
+    fx::FakeRun s = base;
+    s.spec["container"]["wall_tilt_deg"] = t;
+    s.band = -0.09 + 0.009 * t;
+    s.net = 1e-4;
+    s.direction = t == 10 ? "none" : "down";  // the record's own call (one seed)
+    s.write(dir / "runs" / ("lean" + std::to_string(t)));
+  }
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto rows = read_csv(dir / "report" / "inclined_walls.csv");
+  const std::string md = read_text(dir / "report" / "report.md");
+  ASSERT_EQ(rows.size(), 3u);
+  Row v = find_row(rows, {{"tilt_deg", "0"}});
+  ASSERT_FALSE(v.empty());
+  EXPECT_EQ(v["seeds"], "2");
+  EXPECT_NEAR(std::stod(v["band_left_d_per_cycle"]), -0.09, 1e-12);
+  Row ten = find_row(rows, {{"tilt_deg", "10"}});
+  ASSERT_FALSE(ten.empty());
+  EXPECT_NEAR(std::stod(ten["band_right_d_per_cycle"]), 0.0, 1e-12);
+  EXPECT_EQ(ten["direction_left"], "none");
+  EXPECT_NEAR(std::stod(ten["net_drag_over_Mg"]), 1e-4 / 0.004, 1e-12);
+  // The stop: -0.09, -0.045, 0 at 0, 5, 10 degrees reach a tenth (-0.009) at 5 + 0.8 * 5 = 9 degrees,
+  // no lean goes up; the drag, -3e-4 N at 0 and +1e-4 N at 5 degrees, changes sign at 3.75 degrees.
+  EXPECT_NE(md.find("| 9° ["), std::string::npos) << md;
+  EXPECT_NE(md.find("| none in the range | 3.75° ["), std::string::npos) << md;
+  // The points table tells the leaning walls' points apart.
+  EXPECT_NE(md.find("container.wall_tilt_deg=10"), std::string::npos);
+}
+
+TEST(Report, Fig4ShadesTheReferenceConfigurationsWindows) {
+  if (!gnuplot_present()) GTEST_SKIP() << "gnuplot not installed";
+  test::TempDir dir;
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  fx::FakeRun ref;
+  // Four 90-degree bins: flight, flight, impact, rest (majority of each bin's steps).
+  ref.wall_shear_csv = "phase_deg,tangential_N,flight_fraction,impact_fraction,rest_fraction\n"
+                       "45,0,1,0,0\n135,0,0.6,0.4,0\n225,0,0.2,0.5,0.3\n315,0,0,0.1,0.9\n";
+  ref.write(dir / "runs" / "ref");
+  fx::FakeRun other = ref;
+  other.model = "hertz_mindlin";
+  other.wall_shear_csv.clear();
+  other.write(dir / "runs" / "hm");
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = read_text(dir / "report" / "report.md");
+  EXPECT_NE(md.find("shaded: flight (blue) and impact (orange), the fixed phase windows of native/paper_linear"), std::string::npos);
+}
+
 TEST(Report, HtmlIsSelfContainedWithInlinePlots) {
   test::TempDir dir;
   fx::FakeRun paper;
