@@ -48,6 +48,13 @@ void check_box2d_time_step(const Scene& s, double dt) {
 
 Box2DPlan plan_box2d(const Scene& s) {
   Box2DPlan p;
+  // Box2D mixes one friction per fixture into each contact when the contact begins; a friction that
+  // switches with the phase would need every wall contact re-mixed each step. Refused, not ignored:
+  // a run without the gate would answer another question.
+  if (!s.materials.side_friction_phase.empty())
+    throw SpecError("/materials/particle_wall/side_friction_phase_deg",
+                    "the side walls' phase-gated friction runs on the native backend only (Box2D keeps a fixture's "
+                    "friction for the whole run); remove it or use --backend native");
   const double d = s.particles.d_mean();
   p.units.length_m = s.box2d.length_unit;
   p.units.mass_kg = sphere_mass(s.particles.density, d);

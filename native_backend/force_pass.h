@@ -262,10 +262,11 @@ void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const
 /// Wall forces of the wall candidates idx[c0, c1) (see WallCandidates), added to the particle
 /// arrays' forces. The wall's velocity enters the relative velocity (side-wall friction is what
 /// drives the convection); for a leaning wall its vertical motion splits into the wall's normal
-/// and tangential motion through the contact frame (n, t) itself. Returns the number of particle-wall contacts; `loads` (a WallLoadSum
+/// and tangential motion through the contact frame (n, t) itself. The side walls have their own law
+/// (the floor's, or with mu = 0 outside the phase windows of materials.side_friction_phase). Returns the number of particle-wall contacts; `loads` (a WallLoadSum
 /// or WallLoadLog) gets each contact in candidate order when Record.
 template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool Record, class Loads>
-long wall_forces(ParticleView p, const PairLaw& pw, const WallGeometry& g, WallContacts& wc, double dt,
+long wall_forces(ParticleView p, const PairLaw& floor_law, const PairLaw& side_law, const WallGeometry& g, WallContacts& wc, double dt,
                  const std::int32_t* idx, std::size_t c0, std::size_t c1, Loads& loads) {
   constexpr bool kHistory = kTangentialHistory<T>;
   constexpr bool kTorque = kTangentialForce<T>;
@@ -292,6 +293,7 @@ long wall_forces(ParticleView p, const PairLaw& pw, const WallGeometry& g, WallC
           nx = -g.cos_r, ny = g.sin_r, delta = p.r[i] - s_right;
         }
         now |= static_cast<std::uint8_t>(1u << wall);
+        const PairLaw& pw = wall == 0 ? floor_law : side_law;
         const double dvx = p.vx[i], dvy = p.vy[i] - g.v_wall;
         const double vn = dvx * nx + dvy * ny;
         const double fn = normal_force<N, D, Clamp>(delta, -vn, pw);

@@ -74,6 +74,7 @@ class NativeBackend final : public Backend {
 
   Scene scene_;
   ResolvedContact law_;
+  PairLaw side_law_;  ///< the side walls' law this step (law_.pw, or mu = 0 outside the friction phase windows)
   TimeStepPlan plan_;
   ContainerMotion motion_;
   ParticleArrays p_;

@@ -110,6 +110,15 @@ void NativeBackend::prepare_forces() {
   g_.y_floor = motion_.y(t_);
   g_.v_wall = motion_.v(t_);
   g_.top = g_.y_floor + scene_.container.wall_height;
+  side_law_ = law_.pw;
+  if (!scene_.materials.side_friction_phase.empty() && motion_.started()) {
+    // The phase of the container's motion at t (y_c = a sin φ); friction only inside the windows.
+    const double turns = (t_ - motion_.t_start()) / motion_.period();
+    const double deg = 360.0 * (turns - std::floor(turns));
+    bool on = false;
+    for (const PhaseWindow& w : scene_.materials.side_friction_phase) on = on || w.contains(deg);
+    if (!on) side_law_.mu = 0;
+  }
   if (wall_candidates_.stale(nl_, g_)) wall_candidates_.select(p_, nl_, g_, wc_);
   loads_.clear();
   if (threads_ > 1) sched_.update(nl_, p_.size(), scene_.native.thread_split, steps_);
@@ -126,7 +135,7 @@ void NativeBackend::force_block(int t) {
     WallLoadSum sum{loads_};
     contacts_ = pair_forces<N, D, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {fx, fy, tq}, touching_[0],
                                             {nl_.history().data(), 0, INT32_MAX});
-    contacts_ += wall_forces<N, D, T, Clamp, Record>(p_.view(), law_.pw, g_, wc_, dt, wall_candidates_.index().data(), 0,
+    contacts_ += wall_forces<N, D, T, Clamp, Record>(p_.view(), law_.pw, side_law_, g_, wc_, dt, wall_candidates_.index().data(), 0,
                                                      wall_candidates_.index().size(), sum);
     return;
   }
@@ -161,7 +170,7 @@ void NativeBackend::force_block(int t) {
   log.clear();
   const std::size_t w0 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r0)) - cand);
   const std::size_t w1 = static_cast<std::size_t>(std::lower_bound(cand, cand + nc, static_cast<std::int32_t>(r1)) - cand);
-  contacts += wall_forces<N, D, T, Clamp, Record>(p_.view(), law_.pw, g_, wc_, dt, cand, w0, w1, log);
+  contacts += wall_forces<N, D, T, Clamp, Record>(p_.view(), law_.pw, side_law_, g_, wc_, dt, cand, w0, w1, log);
   sched_.contacts[ut] = contacts;
 #endif
 }

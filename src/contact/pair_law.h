@@ -11,6 +11,9 @@ struct PairLaw {
   double k_t = 0;      ///< spring_coulomb: N/m; mindlin: N/m^1.5 (stiffness k_t sqrt(delta))
   double mu = 0;       ///< Coulomb coefficient
   double gamma_t = 0;  ///< viscous_coulomb: N s/m
+  /// Coulomb cap on a tensile normal force (F_n < 0, an unclamped dashpot's tail): mu |F_n| when
+  /// true, 0 (mu max(F_n, 0), the default) when false.
+  bool cap_on_abs_normal = false;
 };
 
 }  // namespace shaker

@@ -27,6 +27,9 @@ SceneFacts scene_facts(const nlohmann::json& spec, const nlohmann::json& result)
       f.gamma = 0;
     }
     f.mu_pw = s.materials.pw.mu;
+    f.default_contact_choices = s.materials.pp.k_t == s.materials.pp.k_n && s.materials.pw.k_t == s.materials.pw.k_n &&
+                                !s.native.clamp_normal && !s.native.coulomb_cap_abs_normal &&
+                                s.particles.inertia == Inertia::SolidSphere && s.materials.side_friction_phase.empty();
     f.tilt_left_deg = s.container.tilt_left * 180 / std::numbers::pi;
     f.tilt_right_deg = s.container.tilt_right * 180 / std::numbers::pi;
     f.mu_pp = s.materials.pp.mu;

@@ -25,6 +25,10 @@ struct SceneFacts {
   double mu_pw = kNaN, mu_pp = kNaN;
   double restitution = kNaN;      ///< particle-particle restitution: given, else the resolved mean pair's
   double tilt_left_deg = kNaN, tilt_right_deg = kNaN;  ///< side walls' lean from the vertical, positive outward
+  /// The paper's stated contact choices and the project's defaults for the unstated ones: k_t = k_n
+  /// (both pair kinds), no normal clamp, solid-sphere inertia, the Coulomb cap mu max(F_n, 0),
+  /// side-wall friction at every phase. False for a sensitivity variant.
+  bool default_contact_choices = false;
   /// Both side walls lean by the same angle (deg), NaN otherwise.
   double tilt_deg() const { return tilt_left_deg == tilt_right_deg ? tilt_left_deg : kNaN; }
   /// Container aspect ratio α = H/W from the nominal depth.

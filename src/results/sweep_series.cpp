@@ -91,7 +91,13 @@ std::vector<Series> sweep_series(const ResultSet& rs, const std::vector<std::str
       found.emplace_back(key, s);
     }
     std::vector<nlohmann::json> specs;
-    for (const auto& f : found) specs.push_back(family_spec[f.first]);
+    for (const auto& f : found) {
+      nlohmann::json spec = family_spec[f.first];
+      // A stopping rule tells a family apart as a whole: "run.until=on", not its every criterion.
+      const nlohmann::json::json_pointer until("/run/until");
+      if (spec.contains(until)) spec[until] = "on";
+      specs.push_back(spec);
+    }
     auto names = differing_leaves(specs);
     for (std::size_t i = 0; i < found.size(); ++i) {
       Series s = found[i].second;

@@ -73,9 +73,18 @@ struct MaterialPair {
   double mu = 0;            ///< Coulomb friction coefficient
 };
 
+/// A window of the container's phase φ (degrees, y_c = a sin φ); from > to wraps through 360.
+struct PhaseWindow {
+  double from_deg = 0, to_deg = 360;
+  bool contains(double deg) const { return from_deg <= to_deg ? deg >= from_deg && deg < to_deg : deg >= from_deg || deg < to_deg; }
+};
+
 struct Materials {
   MaterialPair pp;  ///< particle-particle
   MaterialPair pw;  ///< particle-wall
+  /// Side-wall friction only in these windows of the container's phase (the floor keeps pw.mu; the
+  /// side walls have mu = 0 outside them); empty = always. Applies once shaking has started.
+  std::vector<PhaseWindow> side_friction_phase;
 };
 
 /// Time step: given in seconds or as a fraction of the mean-pair contact time, then snapped
@@ -135,6 +144,7 @@ inline const char* to_string(ThreadSplit s) {
 /// Settings only the native backend has.
 struct NativeSettings {
   bool clamp_normal = false;      ///< no tensile normal force (F_n >= 0)
+  bool coulomb_cap_abs_normal = false;  ///< Coulomb cap mu |F_n| on a tensile tail (default mu max(F_n, 0))
   double skin_over_d = 0.2;       ///< Verlet skin as a fraction of the mean diameter
   double max_overlap_fraction = 0.1;  ///< runtime guard: overlap / min(d) above this stops the run
   double ke_blowup_factor = 100;  ///< runtime guard: KE above this times the energy scale stops the run

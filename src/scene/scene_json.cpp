@@ -265,8 +265,32 @@ void parse_vibration(JsonObject o, Scene& s, double d) {
     throw SpecError(o.path_of(which), "an amplitude needs frequency > 0 (got frequency 0)");
 }
 
-MaterialPair parse_pair(JsonObject o) {
+/// particle_wall.side_friction_phase_deg: [[from, to], ...] in degrees of the container's phase.
+std::vector<PhaseWindow> parse_friction_phase(JsonObject& o) {
+  std::vector<PhaseWindow> out;
+  const json* w = o.raw("side_friction_phase_deg");
+  if (!w) return out;
+  const std::string path = o.path_of("side_friction_phase_deg");
+  const std::string shape = "expected [[from_deg, to_deg], ...], each in [0, 360], from != to (from > to wraps through 360)";
+  if (!w->is_array() || w->empty()) throw SpecError(path, shape);
+  for (std::size_t i = 0; i < w->size(); ++i) {
+    const json& p = (*w)[i];
+    const std::string pi = path + "/" + std::to_string(i);
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) throw SpecError(pi, shape);
+    PhaseWindow pw{p[0].get<double>(), p[1].get<double>()};
+    for (int k = 0; k < 2; ++k) {
+      const double v = k ? pw.to_deg : pw.from_deg;
+      if (!(v >= 0 && v <= 360)) throw SpecError(pi + "/" + std::to_string(k), "must be in [0, 360] degrees, got " + p[k].dump());
+    }
+    if (pw.from_deg == pw.to_deg) throw SpecError(pi, "an empty window (from == to); " + shape);
+    out.push_back(pw);
+  }
+  return out;
+}
+
+MaterialPair parse_pair(JsonObject o, std::vector<PhaseWindow>* side_friction_phase = nullptr) {
   MaterialPair m;
+  if (side_friction_phase) *side_friction_phase = parse_friction_phase(o);
   auto k_n = o.number("k_n", kPos);
   if (!k_n) throw SpecError(o.path_of("k_n"), "required (normal stiffness, N/m, > 0)");
   m.k_n = *k_n;
@@ -284,7 +308,7 @@ void parse_materials(JsonObject o, Scene& s) {
   auto pp = o.object("particle_particle");
   if (!pp) throw SpecError(o.path_of("particle_particle"), "required");
   s.materials.pp = parse_pair(*pp);
-  if (auto pw = o.object("particle_wall")) s.materials.pw = parse_pair(*pw);
+  if (auto pw = o.object("particle_wall")) s.materials.pw = parse_pair(*pw, &s.materials.side_friction_phase);
   else s.materials.pw = s.materials.pp;
   o.finish();
 }
@@ -365,6 +389,7 @@ const std::vector<std::string> kObservables = {"displacement_field", "convection
 void parse_native(JsonObject o, Scene& s) {
   NativeSettings& n = s.native;
   n.clamp_normal = o.boolean("clamp_normal", n.clamp_normal);
+  n.coulomb_cap_abs_normal = o.string("coulomb_cap", {"positive_normal", "abs_normal"}, "positive_normal") == "abs_normal";
   n.skin_over_d = o.number("skin_over_d", Range::closed(0, 10), n.skin_over_d);
   n.max_overlap_fraction = o.number("max_overlap_fraction", Range::open_closed(0, 1), n.max_overlap_fraction);
   n.ke_blowup_factor = o.number("ke_blowup_factor", kPos, n.ke_blowup_factor);

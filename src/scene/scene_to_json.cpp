@@ -33,6 +33,11 @@ nlohmann::json scene_to_json(const Scene& s) {
     if (s.container.tilted())
       j["container"]["wall_tilt_deg"] = {{"left", s.container.tilt_left * 180 / M_PI}, {"right", s.container.tilt_right * 180 / M_PI}};
   }
+  if (!s.materials.side_friction_phase.empty()) {
+    json w = json::array();
+    for (const auto& pw : s.materials.side_friction_phase) w.push_back({pw.from_deg, pw.to_deg});
+    j["side_friction_phase_deg"] = w;
+  }
   if (s.vibration.active()) {
     double w = 2 * M_PI * s.vibration.frequency;
     j["vibration"] = {{"frequency", s.vibration.frequency},
@@ -61,6 +66,7 @@ nlohmann::json scene_to_json(const Scene& s) {
   }
   j["observables"] = s.observables;
   j["native"] = {{"clamp_normal", s.native.clamp_normal},
+                 {"coulomb_cap", s.native.coulomb_cap_abs_normal ? "abs_normal" : "positive_normal"},
                  {"skin_over_d", s.native.skin_over_d},
                  {"max_overlap_fraction", s.native.max_overlap_fraction},
                  {"ke_blowup_factor", s.native.ke_blowup_factor},

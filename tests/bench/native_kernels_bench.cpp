@@ -112,7 +112,7 @@ void WallForcesOfCandidates(benchmark::State& state) {
   const PairLaw pw{10580, 1.667e-2, 10580, 1.0, 0};
   for (auto _ : state) {
     auto c = wall_forces<NormalModel::Linear, DampingModel::ConstantDashpot, TangentialModel::SpringCoulomb, false, true>(
-        p.view(), pw, g, wc, 3.5e-6, cand.index().data(), 0, cand.index().size(), loads);
+        p.view(), pw, pw, g, wc, 3.5e-6, cand.index().data(), 0, cand.index().size(), loads);
     benchmark::DoNotOptimize(c);
   }
   state.counters["candidates_per_particle"] = static_cast<double>(cand.index().size()) / static_cast<double>(n);

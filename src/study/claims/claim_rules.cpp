@@ -32,7 +32,8 @@ ClaimItem item(const ClaimContext& ctx, int point, const std::string& what, cons
 bool table1_scene(const SceneFacts& f) {
   auto near = [](double v, double t, double tol) { return std::abs(v - t) <= tol; };
   return near(f.W_over_d, 50, 0.5) && near(f.H_nominal_over_d, 20, 0.5) && near(f.frequency_hz, 20, 1e-6) &&
-         near(f.a_over_d, 1, 1e-6) && f.mu_pw == 1 && f.mu_pp == 1 && f.tilt_left_deg == 0 && f.tilt_right_deg == 0;
+         near(f.a_over_d, 1, 1e-6) && f.mu_pw == 1 && f.mu_pp == 1 && f.tilt_left_deg == 0 && f.tilt_right_deg == 0 &&
+         f.default_contact_choices;
 }
 
 V band_rule(const Combined& v, double c, double h, std::string& note) {

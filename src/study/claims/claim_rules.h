@@ -23,7 +23,8 @@ std::string res_text(const Resolution& r);
 ClaimItem item(const ClaimContext& ctx, int point, const std::string& what, const Combined& v, V verdict,
                std::string note = "");
 /// The Table 1 scene (docs/claims.md): W/d = 50, nominal H/d = 20, f = 20 Hz, a/d = 1,
-/// μ_pw = μ_pp = 1, vertical side walls, whatever the contact model.
+/// μ_pw = μ_pp = 1, vertical side walls, the default contact choices (SceneFacts), whatever the
+/// contact model.
 bool table1_scene(const SceneFacts& f);
 /// Interval wholly inside [c - h, c + h] -> reproduced, wholly outside -> not reproduced, else inconclusive.
 V band_rule(const Combined& v, double c, double h, std::string& note);
