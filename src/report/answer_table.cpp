@@ -36,6 +36,10 @@ std::string scene_label(const ScenePoint& pt) {
 
 }  // namespace
 
+bool answer_point(const SceneFacts& f) {
+  return f.default_contact_choices && f.tilt_left_deg == 0 && f.tilt_right_deg == 0;
+}
+
 AnswerTable answer_table(const ResultSet& rs) {
   AnswerTable out;
   out.table.header = {"configuration", "scene", "left wall: direction, band flux [1/cycle]",
@@ -47,7 +51,7 @@ AnswerTable answer_table(const ResultSet& rs) {
            "impact_over_Mg", "rest_over_Mg", "split_holds"});
   for (int c = 0; c < static_cast<int>(rs.configs.size()); ++c) {
     for (int p = 0; p < static_cast<int>(rs.points.size()); ++p) {
-      if (!rs.has(c, p)) continue;
+      if (!rs.has(c, p) || !answer_point(rs.points[static_cast<std::size_t>(p)].facts)) continue;
       const std::string& label = rs.configs[static_cast<std::size_t>(c)].label;
       const std::string& point = rs.points[static_cast<std::size_t>(p)].name;
       std::vector<std::string> row{label, scene_label(rs.points[static_cast<std::size_t>(p)])};
@@ -85,7 +89,9 @@ AnswerTable answer_table(const ResultSet& rs) {
       "and the drag taken at impact and at rest (event windows, §2) in bed weights, and the down/up impulse ratio. "
       "\"split holds ±5°\": whether moving each window edge by 5° changes the impact and rest shares by less than their "
       "interval half-widths in every seed; where it does not, the split is not a conclusion. Shown: the contact models "
-      "on their two containers and the friction and f/Γ sweeps (H/d = 20, W/d = 50 or 100); every point is in `answer.csv`.";
+      "on their two containers and the friction and f/Γ sweeps (H/d = 20, W/d = 50 or 100); every point with vertical "
+      "walls and the default contact choices is in `answer.csv` (leaning walls, the phase-gated friction and the "
+      "sensitivity variants are in their own sections and CSVs).";
   if (out.table.rows.empty()) out.note = "No finished runs.";
   return out;
 }

@@ -19,4 +19,9 @@ struct AnswerTable {
 
 AnswerTable answer_table(const ResultSet& rs);
 
+/// The points the answer (this table and the headline figure) covers: vertical side walls and the
+/// default contact choices (SceneFacts). Leaning walls, the phase-gated friction and the
+/// sensitivity variants have their own sections.
+bool answer_point(const SceneFacts& f);
+
 }  // namespace shaker::report

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "report/answer_table.h"
 #include "results/format.h"
 #include "results/point_values.h"
 
@@ -20,7 +21,7 @@ Figure answer_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputF
     std::ostringstream d;
     int n = 0;
     for (int p = 0; p < static_cast<int>(rs.points.size()); ++p) {
-      if (!rs.has(c, p)) continue;
+      if (!rs.has(c, p) || !answer_point(rs.points[static_cast<std::size_t>(p)].facts)) continue;
       const Combined x = combined_over_weight(rs, c, p, block_quantity("wall_shear", "net_tangential_N"));
       const Combined y = mean_of({combined(rs, c, p, wall_quantity(Wall::Left, "band_flux_down_per_cycle")),
                                   combined(rs, c, p, wall_quantity(Wall::Right, "band_flux_down_per_cycle"))});

@@ -19,6 +19,7 @@ struct Axis {
   std::string guide_title;
   bool lines = true;  ///< join a series' points (only when its x values are distinct)
   std::string key = "top left";  ///< where the legend sits (gnuplot "set key" position)
+  std::string yrange;            ///< gnuplot "[lo:hi]", empty: gnuplot's own
 };
 
 /// One panel: each series with error bars (yerrorlines), in its configuration's colour.
@@ -54,7 +55,7 @@ Panel plot_axis(const Axis& a, const std::string& id, const Gnuplot& gp) {
   if (!a.guide.empty()) plot << ", " << a.guide << " with lines dt 2 lc rgb '#777777' title " << gp_quote(a.guide_title);
   std::ostringstream s;
   s << "set title " << gp_quote(a.panel) << "\nset xlabel " << gp_quote(a.xlabel) << "\nset ylabel " << gp_quote(a.ylabel)
-    << "\nset key " << a.key << " box opaque\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n" << plot.str() << "\n";
+    << "\nset key " << a.key << " box opaque\n" << (a.yrange.empty() ? "" : "set yrange " + a.yrange + "\n") << "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n" << plot.str() << "\n";
   std::string err;
   auto svg = gp.render(s.str(), data, 560, 400, &err);
   if (svg) panel.svg = inline_svg(*svg, id + "_");
@@ -281,6 +282,16 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
     return fig;
   }
   band.key = drag.key = "bottom right";  // the curves run from the lower left to near zero on the right
+  // A bed wedged between inward-leaning walls (Box2D's rigid contacts) carries a standing load of
+  // several bed weights that would flatten every other curve: the panel shows [-0.1, 0.06] M g and
+  // the caption says which points lie beyond it.
+  drag.yrange = "[-0.1:0.06]";
+  std::string beyond;
+  for (const auto& s : drag.series)
+    for (const auto& p : s.points)
+      if (p.y.defined() && (p.y.value < -0.1 || p.y.value > 0.06))
+        beyond += (beyond.empty() ? "" : "; ") + s.label + " at " + fmt(p.x) + "°: " + fmt(p.y.value) + " M g";
+  if (!beyond.empty()) fig.caption += " Beyond the drag panel's range: " + beyond + ".";
   fig.panels.push_back(plot_axis(band, "fia", gp));
   fig.panels.push_back(plot_axis(drag, "fib", gp));
   return fig;
