@@ -490,6 +490,18 @@ Scene parse_scene(const json& spec) {
     if (cols < 1) throw SpecError("/container/width", "too narrow for one particle column");
     if (!s.container.floor)
       throw SpecError("/container/walls", "a generated packing needs a floor (give an explicit particle list)");
+    // A bed taller than its walls spills over them. Its least possible height: the discs' area over
+    // the floor's width at the densest packing of discs in the plane (pi / sqrt(12) = 0.9069), so
+    // this refuses only beds that cannot fit, whatever they settle to.
+    if (s.container.left || s.container.right) {
+      const double dm = s.particles.d_mean(), area = s.particles.count * M_PI / 4 * dm * dm;
+      const double least = area / (0.9069 * std::max(s.container.width, width_at(s.container, s.container.wall_height)));
+      if (least > s.container.wall_height)
+        throw SpecError("/particles/count", text_of(static_cast<double>(s.particles.count)) + " particles make a bed at least " +
+                                                text_of(least / dm) + " d deep, taller than the walls (" +
+                                                text_of(s.container.wall_height / dm) +
+                                                " d): use fewer particles or raise container.wall_height");
+    }
   }
   if (!s.container.present && s.particles.list.empty())
     throw SpecError("/particles", "a scene without a container needs an explicit particle list");

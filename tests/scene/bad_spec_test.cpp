@@ -69,6 +69,11 @@ std::vector<BadSpec> bad_specs() {
       {"BedDepthGivingTooManyParticles", [](json& j) { j["particles"].erase("count"); j["particles"]["bed_depth_over_d"] = 1e5; j["container"]["width_over_d"] = 1e6; }, "/particles/bed_depth_over_d"},
       {"SettleCheckIntervalBeyondAStepCount", [](json& j) { j["run"]["settle"]["check_interval"] = 1e300; }, "/run/settle/check_interval"},
       {"SettleMaxTimeBeyondAStepCount", [](json& j) { j["run"]["settle"]["max_time"] = 1e300; }, "/run/settle/max_time"},
+      {"BedTallerThanItsWalls", [](json& j) { j["particles"]["count"] = 20000; j["container"]["wall_height_over_d"] = 100; }, "/particles/count"},
+      {"WallTiltOutOfRange", [](json& j) { j["container"]["wall_tilt_deg"] = 80; }, "/container/wall_tilt_deg"},
+      {"WallsLeaningInwardMeetBelowTheirTop", [](json& j) { j["container"]["wall_tilt_deg"] = -60; }, "/container/wall_tilt_deg"},
+      {"FrictionPhaseWindowOutOfRange", [](json& j) { j["materials"]["particle_wall"]["side_friction_phase_deg"] = {{0, 400}}; }, "/materials/particle_wall/side_friction_phase_deg/0/1"},
+      {"UnknownCoulombCap", [](json& j) { j["native"]["coulomb_cap"] = "abs"; }, "/native/coulomb_cap"},
       {"StaticSceneWithoutDurationOrSettle", [](json& j) { j.erase("vibration"); j["run"] = {{"settle", false}}; }, "/run/duration"},
   };
 }
