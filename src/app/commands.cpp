@@ -15,6 +15,7 @@
 #include "run/run.h"
 #include "run/suite.h"
 #include "run/sweep.h"
+#include "scene/default_notes.h"
 #include "scene/scene_json.h"
 #include "scene/strict_json.h"
 #include "util/run_jobs.h"
@@ -151,6 +152,7 @@ int command_validate(const ValidateArgs& a) {
     r["id"] = p.id;
     r["values"] = p.values;
     r["scene"] = scene_to_json(s);
+    r["defaults_chosen"] = default_notes(p.spec, s);
     for (const auto& b : backend_table()) {
       if (!a.backend.empty() && b.name != a.backend) continue;
       // The point's own backend must accept the scene (prepare_scene checked it); another backend
