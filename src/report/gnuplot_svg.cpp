@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <sys/wait.h>
@@ -107,7 +108,22 @@ std::string inline_svg(const std::string& svg, const std::string& prefix) {
   // Any remaining absolute address (none in gnuplot 5 output) is neutralised rather than linked.
   static const std::regex http(R"re(https?://)re");
   s = std::regex_replace(s, http, "");
-  return s;
+  // gnuplot writes some group ids twice (an error-bar plot's bars and points, "gnuplot_plot_N"); no
+  // href points at those, so a repeat gets a suffix and every id of the page stays unique.
+  static const std::regex any_id(R"re(\bid=(["'])([^"']*)\1)re");
+  std::map<std::string, int> seen;
+  std::string out;
+  auto last = s.cbegin();
+  for (std::sregex_iterator it(s.begin(), s.end(), any_id), end; it != end; ++it) {
+    const std::smatch& m = *it;
+    out.append(last, m[0].first);
+    const std::string name = m[2].str();
+    const int n = seen[name]++;
+    out += "id=" + m[1].str() + name + (n ? "_" + std::to_string(n + 1) : "") + m[1].str();
+    last = m[0].second;
+  }
+  out.append(last, s.cend());
+  return out;
 }
 
 std::string gp_quote(const std::string& s) {

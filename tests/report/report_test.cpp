@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -470,8 +471,13 @@ TEST(Report, HtmlIsSelfContainedWithInlinePlots) {
   EXPECT_TRUE(std::filesystem::exists(dir / "report" / "fig1_displacement_box2d_box2d_rigid_impulse.csv"));
   if (!gnuplot_present()) GTEST_SKIP() << "gnuplot not installed: plots are not drawn";
   EXPECT_NE(html.find("<svg"), std::string::npos);
-  // Ids of different plots do not collide (gnuplot uses the same ids in every SVG).
+  // Ids of different plots do not collide (gnuplot uses the same ids in every SVG), and no id
+  // repeats within the page (gnuplot writes an error-bar plot's group id twice).
   EXPECT_EQ(html.find("id='gpPt0'"), std::string::npos);
+  std::map<std::string, int> ids;
+  static const std::regex id_re(R"re(\bid=(["'])([^"']*)\1)re");
+  for (std::sregex_iterator it(html.begin(), html.end(), id_re), end; it != end; ++it) ++ids[(*it)[2].str()];
+  for (const auto& [id, n] : ids) EXPECT_EQ(n, 1) << id;
 }
 
 TEST(Report, EveryPlotIsAlsoAStandaloneSvgFile) {
