@@ -155,7 +155,7 @@ ResolvedContact resolve_contact(const Scene& s) {
     r.pw.gamma_t = m_pw * ref_pw.omega0 / f;
   }
   if (!r.model.reads_param(kFriction)) r.pp.mu = r.pw.mu = 0, r.pp.k_t = r.pw.k_t = 0;  // frictionless
-  r.pp.cap_on_abs_normal = r.pw.cap_on_abs_normal = s.native.coulomb_cap_abs_normal;
+  r.pp.tensile_cap = r.pw.tensile_cap = s.native.coulomb_cap_abs_normal ? 1.0 : 0.0;
 
   auto figures = [&](const PairLaw& law, double m_eff) {
     return simulate_normal_impact(r.model, law, m_eff, r.v_ref, r.clamp);

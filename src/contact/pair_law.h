@@ -11,9 +11,10 @@ struct PairLaw {
   double k_t = 0;      ///< spring_coulomb: N/m; mindlin: N/m^1.5 (stiffness k_t sqrt(delta))
   double mu = 0;       ///< Coulomb coefficient
   double gamma_t = 0;  ///< viscous_coulomb: N s/m
-  /// Coulomb cap on a tensile normal force (F_n < 0, an unclamped dashpot's tail): mu |F_n| when
-  /// true, 0 (mu max(F_n, 0), the default) when false.
-  bool cap_on_abs_normal = false;
+  /// Coulomb cap on a tensile normal force (F_n < 0, an unclamped dashpot's tail): mu |F_n| at 1,
+  /// 0 (mu max(F_n, 0), the default) at 0. A number, not a flag, so the cap stays one multiply-select
+  /// in the vectorised pair loop (-0 * F_n = +0 for F_n < 0: the default's bits).
+  double tensile_cap = 0;
 };
 
 }  // namespace shaker

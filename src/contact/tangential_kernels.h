@@ -21,7 +21,7 @@ namespace tangential_detail {
 /// Cundall-Strack: xi accumulates the slip; at the Coulomb limit |Ft| = mu max(Fn, 0) the spring
 /// is rescaled to the limit (the slider takes the rest).
 inline double spring_slider(double kt, double ut, double fn, double dt, double& xi, const PairLaw& p) {
-  const double cap = p.mu * (fn > 0 ? fn : p.cap_on_abs_normal ? -fn : 0.0);
+  const double cap = p.mu * (fn > 0 ? fn : -p.tensile_cap * fn);
   xi += ut * dt;
   // Selects, not a branch: whether a contact slides changes unpredictably from step to step,
   // and a mispredicted branch here costs more than the division it would skip.
@@ -64,7 +64,7 @@ struct TangentialKernel<TangentialModel::ViscousCoulomb> {
   static constexpr TangentialModel kModel = TangentialModel::ViscousCoulomb;
   static constexpr int kHistorySize = 0;
   static double force(double ut, double fn, double /*delta*/, double /*dt*/, double& /*xi*/, const PairLaw& p) {
-    const double cap = p.mu * (fn > 0 ? fn : p.cap_on_abs_normal ? -fn : 0.0);
+    const double cap = p.mu * (fn > 0 ? fn : -p.tensile_cap * fn);
     double ft = -p.gamma_t * ut;
     return std::abs(ft) > cap ? std::copysign(cap, ft) : ft;
   }

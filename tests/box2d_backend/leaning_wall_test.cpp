@@ -17,20 +17,10 @@ namespace {
 
 using test::deg;
 
-double measured_slope_acceleration(const json& spec, double t1 = 0.01, double t2 = 0.05) {
+double measured_slope_acceleration(const json& spec) {
   const Scene s = parse_scene(spec);
-  const SideWallFrame f = side_wall_frame(s.container, Wall::Left);
   auto b = create_box2d_backend(s, 1);
-  ParticleState st;
-  auto v_up = [&] {
-    b->read_state(st);
-    return st.vx[0] * f.tx + st.vy[0] * f.ty;
-  };
-  EXPECT_TRUE(run_steps(*b, steps_for(*b, t1)));
-  const double v1 = v_up(), ta = b->time();
-  EXPECT_TRUE(run_steps(*b, steps_for(*b, t2 - t1)));
-  const double v2 = v_up(), tb = b->time();
-  return -(v2 - v1) / (tb - ta);
+  return test::slope_acceleration(*b, s);
 }
 
 TEST(Box2DLeaningWall, DiscRollsOrSlidesDownAStillWallAsCoulombSays) {

@@ -17,7 +17,7 @@ namespace {
 
 PairLaw law(bool abs_cap) {
   PairLaw p;
-  p.k_n = 10580, p.k_t = 10580, p.mu = 0.5, p.gamma_t = 1.0, p.cap_on_abs_normal = abs_cap;
+  p.k_n = 10580, p.k_t = 10580, p.mu = 0.5, p.gamma_t = 1.0, p.tensile_cap = abs_cap ? 1.0 : 0.0;
   return p;
 }
 
@@ -43,7 +43,7 @@ TEST(CoulombCap, SpecChoosesTheCap) {
   EXPECT_FALSE(parse_scene(s).native.coulomb_cap_abs_normal);
   s["native"] = {{"coulomb_cap", "abs_normal"}};
   EXPECT_TRUE(parse_scene(s).native.coulomb_cap_abs_normal);
-  EXPECT_TRUE(resolve_contact(parse_scene(s)).pw.cap_on_abs_normal);
+  EXPECT_EQ(resolve_contact(parse_scene(s)).pw.tensile_cap, 1.0);
   s["native"] = {{"coulomb_cap", "abs"}};
   EXPECT_THROW(parse_scene(s), SpecError);
 }

@@ -20,23 +20,10 @@ namespace {
 
 using test::deg;
 
-/// Mean acceleration down the left wall (m/s^2) between t1 and t2 of a disc released at rest on it.
-double measured_slope_acceleration(const nlohmann::json& spec, double t1 = 0.01, double t2 = 0.05) {
+double measured_slope_acceleration(const nlohmann::json& spec) {
   const Scene s = parse_scene(spec);
-  const SideWallFrame f = side_wall_frame(s.container, Wall::Left);
   auto b = create_native_backend(s, 1);
-  ParticleState st;
-  auto v_up = [&] {
-    b->read_state(st);
-    return st.vx[0] * f.tx + st.vy[0] * f.ty;
-  };
-  const long n1 = std::lround(t1 / b->dt()), n2 = std::lround(t2 / b->dt());
-  b->advance(n1);
-  const double v1 = v_up(), ta = b->time();
-  b->advance(n2 - n1);
-  const double v2 = v_up(), tb = b->time();
-  EXPECT_EQ(b->failure(), nullptr);
-  return -(v2 - v1) / (tb - ta);
+  return test::slope_acceleration(*b, s);
 }
 
 struct SlopeCase {

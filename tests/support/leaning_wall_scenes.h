@@ -14,6 +14,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "backend/backend.h"
+#include "scene/side_wall_frame.h"
+
 namespace shaker::test {
 
 inline constexpr double kLeanD = 1e-3;      // disc diameter (m)
@@ -52,6 +55,23 @@ inline nlohmann::json disc_on_leaning_wall(double tilt_deg, double mu, const std
           {"container", {{"width", 10 * kLeanD}, {"wall_height", 100 * kLeanD}, {"walls", {"left"}}, {"wall_tilt_deg", {{"left", tilt_deg}}}}},
           {"materials", lean_materials(0.5, mu)},
           {"run", {{"duration", 0.1}}}};
+}
+
+/// Mean acceleration down the left wall (m/s^2) between t1 and t2 of a disc released at rest on it
+/// (`b` built from `s`; NaN when the backend fails before t2).
+inline double slope_acceleration(Backend& b, const Scene& s, double t1 = 0.01, double t2 = 0.05) {
+  const SideWallFrame f = side_wall_frame(s.container, true);
+  ParticleState st;
+  auto v_up = [&] {
+    b.read_state(st);
+    return st.vx[0] * f.tx + st.vy[0] * f.ty;
+  };
+  const long n1 = std::lround(t1 / b.dt()), n2 = std::lround(t2 / b.dt());
+  b.advance(n1);
+  const double v1 = v_up(), ta = b.time();
+  b.advance(n2 - n1);
+  const double v2 = v_up(), tb = b.time();
+  return b.failure() ? NAN : -(v2 - v1) / (tb - ta);
 }
 
 /// One disc dropped into the V of two frictionless walls leaning outward by tilt_deg whose feet
