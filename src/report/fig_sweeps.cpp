@@ -4,6 +4,7 @@
 #include <functional>
 #include <sstream>
 
+#include "report/lean_fit_table.h"
 #include "results/format.h"
 #include "results/point_values.h"
 #include "results/sweep_series.h"
@@ -272,6 +273,10 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
                            d ? crossing_text(*d, 0.0) : "n/a", std::to_string(s.points.size())});
   }
   if (!angles.rows.empty()) fig.tables.push_back(angles);
+  if (Table fit = lean_fit_table(band.series, files); !fit.rows.empty()) {
+    fig.tables.push_back(fit);
+    fig.csv_files.push_back("inclined_fit.csv");
+  }
   fig.caption = "Both side walls leaning by θ from the vertical (positive outward: the container wider at the top; the floor "
                 "keeps its width), Table 1 otherwise. Left: the wall-band displacement (docs/observables.md, convection), the "
                 "mean of the two walls, negative when the particles at the walls go down; right: the net force of both walls "

@@ -431,6 +431,33 @@ TEST(Report, InclinedWallsFigureFollowsTheLeanAndZeroLeanIsTheVerticalContainer)
   EXPECT_NE(md.find("container.wall_tilt_deg=10"), std::string::npos);
 }
 
+TEST(Report, InclinedWallsFitGivesTheStopOfAKnownDecay) {
+  test::TempDir dir;
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  // y(θ) = c + (y0 - c) exp(-θ/τ) with y0 = -0.09, τ = 1.5°, c = -0.003: a tenth (-0.009) at
+  // θ = τ ln((y0 - c) / (0.1 y0 - c)) = 1.5 ln(14.5) = 4.011°.
+  for (double t : {0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 5.0, 10.0, 20.0}) {
+    fx::FakeRun s;
+    s.spec["container"]["wall_tilt_deg"] = t;
+    s.band = -0.003 - 0.087 * std::exp(-t / 1.5);
+    s.band_half = 0.002;
+    s.write(dir / "runs" / ("lean" + std::to_string(t)));
+  }
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto rows = read_csv(dir / "report" / "inclined_fit.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0]["points"], "10");
+  EXPECT_NEAR(std::stod(rows[0]["tau_deg"]), 1.5, 1e-3);
+  EXPECT_NEAR(std::stod(rows[0]["stop_deg"]), 1.5 * std::log(14.5), 1e-2);
+  EXPECT_LT(std::stod(rows[0]["stop_lo"]), 1.5 * std::log(14.5));
+  EXPECT_GT(std::stod(rows[0]["stop_hi"]), 1.5 * std::log(14.5));
+  EXPECT_EQ(rows[0]["reversal_deg"], "");  // the level keeps the flow's sign
+  EXPECT_EQ(rows[0]["flows_at_zero"], "yes");
+  const std::string md = read_text(dir / "report" / "report.md");
+  EXPECT_NE(md.find("| 4.01° ["), std::string::npos) << md;
+}
+
 TEST(Report, Fig4ShadesTheReferenceConfigurationsWindows) {
   if (!gnuplot_present()) GTEST_SKIP() << "gnuplot not installed";
   test::TempDir dir;

@@ -1,0 +1,63 @@
+#include "report/lean_fit_table.h"
+
+#include <cmath>
+
+#include "results/decay_fit.h"
+#include "results/format.h"
+
+namespace shaker::report {
+namespace {
+
+std::string fmt_fitted(const FittedNumber& n, const char* unit) {
+  if (!std::isfinite(n.value) && !std::isfinite(n.lo)) return "none in the fit";
+  auto end = [&](double x) { return std::isinf(x) ? std::string("beyond the data") : fmt(x); };
+  const std::string value = std::isfinite(n.value) ? fmt(n.value) + unit : std::string("none");
+  return value + " [" + end(n.lo) + ", " + end(n.hi) + "]";
+}
+
+}  // namespace
+
+Table lean_fit_table(const std::vector<Series>& band, std::vector<OutputFile>& files) {
+  Table t;
+  t.caption =
+      "The stop from a fit: per series the outward leans (θ ≥ 0) fitted by y(θ) = c + (y0 − c) exp(−θ/τ), "
+      "weighted least squares with each point's 95 % interval as its error (scaled up by √(χ²/dof) when the "
+      "scatter exceeds them); intervals: 95 % percentiles of a parametric bootstrap (2 000 resamples, fixed "
+      "seed). \"Stops at\" is the lean where the fitted flow falls to a tenth of its fitted vertical-wall value "
+      "y0; \"reverses at\" the lean where it changes sign, which needs a level c of the other sign. "
+      "\"beyond the data\": more than 2.5 % of the resamples never reach the level.";
+  t.header = {"series", "leans fitted", "y0 [d/cycle]", "decay length τ", "level c at large leans [d/cycle]",
+              "stops (a tenth) at", "reverses at", "χ²/dof"};
+  Csv csv({"series", "points", "tilt_min_deg", "tilt_max_deg", "y0", "y0_lo", "y0_hi", "tau_deg", "tau_lo", "tau_hi",
+           "level", "level_lo", "level_hi", "stop_deg", "stop_lo", "stop_hi", "reversal_deg", "reversal_lo",
+           "reversal_hi", "chi2_per_dof", "error_scale", "flows_at_zero"});
+  for (const Series& s : band) {
+    std::vector<DecayFitPoint> points;
+    for (const SeriesPoint& p : s.points)
+      if (p.x >= 0) points.push_back(decay_fit_point(p.x, p.y));
+    const DecayFit f = fit_decay(points);
+    if (!f.ok) continue;
+    // Without a flow at vertical walls there is nothing to stop: the crossings would be noise.
+    const bool flows = f.y0.lo * f.y0.hi > 0;
+    const std::string none = "no flow at θ = 0 (y0's interval holds 0)";
+    t.rows.push_back({s.label, std::to_string(f.points) + " (" + fmt(f.x_min) + "–" + fmt(f.x_max) + "°)",
+                      fmt_fitted(f.y0, ""), fmt_fitted(f.tau, "°"), fmt_fitted(f.asymptote, ""),
+                      flows ? fmt_fitted(f.level_crossing, "°") : none,
+                      flows ? fmt_fitted(f.zero_crossing, "°") : none, fmt(f.chi2_per_dof)});
+    auto nums = [](const FittedNumber& n) {
+      auto cell = [](double x) { return std::isinf(x) ? std::string(x > 0 ? "inf" : "-inf") : csv_num(x); };
+      return std::vector<std::string>{cell(n.value), cell(n.lo), cell(n.hi)};
+    };
+    std::vector<std::string> row = {s.label, std::to_string(f.points), csv_num(f.x_min), csv_num(f.x_max)};
+    for (const FittedNumber* n : {&f.y0, &f.tau, &f.asymptote, &f.level_crossing, &f.zero_crossing})
+      for (auto& cell : nums(*n)) row.push_back(cell);
+    row.push_back(csv_num(f.chi2_per_dof));
+    row.push_back(csv_num(f.error_scale));
+    row.push_back(flows ? "yes" : "no");
+    csv.row(row);
+  }
+  if (!t.rows.empty()) files.push_back({"inclined_fit.csv", csv.str()});
+  return t;
+}
+
+}  // namespace shaker::report
