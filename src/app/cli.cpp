@@ -49,9 +49,10 @@ int cli_main(int argc, char** argv) {
   run_cmd->add_flag("--no-report", run.no_report, "A suite: do not regenerate the report");
 
   ValidateArgs val;
-  auto* val_cmd = app.add_subcommand("validate", "Check a spec and print it resolved (defaults and derived values)");
+  auto* val_cmd = app.add_subcommand("validate", "Check a spec: a summary of the scene, its derived numbers and warnings (--json: everything resolved)");
   val_cmd->add_option("spec", val.spec, "Spec file")->required();
   val_cmd->add_option("--set", val.sets, "Override a spec field: json.path=value (repeatable)");
+  val_cmd->add_flag("--json", val.json, "Print the full resolved spec and every backend setting as JSON");
   val_cmd->add_option("--backend", val.backend, "Resolve for this backend only")->check(CLI::IsMember(backend_names));
   val_cmd->add_flag("--allow-unstable", val.allow_unstable, "Accept a time step above the stable bound, as run --allow-unstable does");
 

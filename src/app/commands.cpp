@@ -15,9 +15,12 @@
 #include "run/run.h"
 #include "run/suite.h"
 #include "run/sweep.h"
+#include "app/validate_summary.h"
 #include "scene/default_notes.h"
+#include "scene/plausibility.h"
 #include "scene/scene_json.h"
 #include "scene/strict_json.h"
+#include "util/number_format.h"
 #include "util/run_jobs.h"
 #include "util/spec_error.h"
 
@@ -123,6 +126,10 @@ int command_run(const RunArgs& a) {
     }
     const BackendEntry& entry = find_backend(scenes[i].backend, "/backend");
     if (!a.quiet) {
+      for (const auto& w : plausibility_warnings(scenes[i])) {
+        std::lock_guard<std::mutex> lock(print);
+        std::cerr << "warning: " << (sweep ? p.id + ": " : "") << w.field << ": " << w.message << "\n";
+      }
       auto ignored = entry.ignored_fields(scenes[i]);
       if (!ignored.empty()) {
         std::lock_guard<std::mutex> lock(print);
@@ -153,6 +160,8 @@ int command_validate(const ValidateArgs& a) {
     r["values"] = p.values;
     r["scene"] = scene_to_json(s);
     r["defaults_chosen"] = default_notes(p.spec, s);
+    r["warnings"] = nlohmann::json::array();
+    for (const auto& w : plausibility_warnings(s)) r["warnings"].push_back({{"field", w.field}, {"message", w.message}});
     for (const auto& b : backend_table()) {
       if (!a.backend.empty() && b.name != a.backend) continue;
       // The point's own backend must accept the scene (prepare_scene checked it); another backend
@@ -167,8 +176,23 @@ int command_validate(const ValidateArgs& a) {
     }
     list.push_back(r);
   }
-  out = sweep ? nlohmann::json{{"points", list}} : list[0];
-  std::cout << out.dump(2) << "\n";
+  if (a.json) {
+    out = sweep ? nlohmann::json{{"points", list}} : list[0];
+    std::cout << out.dump(2) << "\n";
+    return kExitOk;
+  }
+  std::cout << a.spec << ": valid, " << list.size() << (sweep ? " sweep points" : " scene") << "\n";
+  std::cout << validate_point_summary(list[0], true);
+  if (sweep) {
+    std::cout << "every point (the first in full above)\n";
+    double total = 0;
+    for (const auto& r : list) {
+      std::cout << validate_point_summary(r, false);
+      total += estimate_run(r).seconds;
+    }
+    std::cout << "  all points: ~" << format_number(total / 60, "%.3g") << " min of one core at most\n";
+  }
+  std::cout << "the full resolved spec and every backend setting: shaker validate " << a.spec << " --json\n";
   return kExitOk;
 }
 

@@ -22,6 +22,7 @@ struct ValidateArgs {
   std::string spec, backend;
   std::vector<std::string> sets;
   bool allow_unstable = false;
+  bool json = false;  ///< the full resolved JSON instead of the summary
 };
 struct BenchArgs {
   std::string spec, backend;  ///< backend empty: each point's own (the spec's)

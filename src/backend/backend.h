@@ -91,6 +91,10 @@ struct BackendEntry {
   std::string description;
   /// Rigid bodies with impulse contacts (no overlap, no contact duration), as opposed to soft spheres.
   bool rigid = false;
+  /// The Table 1 bed's cost on the reference machine, one thread (docs/performance.md): ns per
+  /// particle-step and resident bytes per particle; validate's estimates scale them.
+  double reference_ns_per_particle_step = 0;
+  double reference_bytes_per_particle = 0;
   std::unique_ptr<Backend> (*create)(const Scene&, int threads);
   /// Effective settings and derived values this backend would use (printed by validate).
   nlohmann::json (*describe)(const Scene&);

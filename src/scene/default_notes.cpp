@@ -3,17 +3,12 @@
 #include <sstream>
 
 #include "contact/contact_law.h"
+#include "util/number_format.h"
 
 namespace shaker {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
 
 const nlohmann::json* block(const nlohmann::json& spec, const char* pair) {
   if (!spec.is_object() || !spec.contains("materials") || !spec["materials"].is_object()) return nullptr;
@@ -30,7 +25,7 @@ std::vector<std::string> default_notes(const nlohmann::json& spec, const Scene& 
   if (!pw && s.container.present) {
     std::string e;
     try {
-      e = ", so a particle's restitution against a wall is e_w = " + num(resolve_contact(s).pw_mean.e) +
+      e = ", so a particle's restitution against a wall is e_w = " + format_number(resolve_contact(s).pw_mean.e, "%.4g") +
           " (a wall's effective mass is the particle's, not half of it as for a pair)";
     } catch (const std::exception&) {
     }
@@ -39,7 +34,7 @@ std::vector<std::string> default_notes(const nlohmann::json& spec, const Scene& 
   }
   for (const auto& [name, b] : {std::pair{"particle_particle", pp}, std::pair{"particle_wall", pw}}) {
     if (!b) continue;
-    if (!b->contains("k_t")) out.push_back(std::string("materials.") + name + ".k_t is not given: it defaults to k_n (" + num((*b).value("k_n", 0.0)) + " N/m)");
+    if (!b->contains("k_t")) out.push_back(std::string("materials.") + name + ".k_t is not given: it defaults to k_n (" + format_number((*b).value("k_n", 0.0), "%.4g") + " N/m)");
     if (!b->contains("mu")) out.push_back(std::string("materials.") + name + ".mu is not given: it defaults to 0 (no friction)");
   }
   return out;

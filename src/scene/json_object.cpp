@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "scene/strict_json.h"
+#include "util/number_format.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -18,18 +19,13 @@ bool Range::contains(double v) const {
   return true;
 }
 
-static std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 std::string Range::text() const {
   bool lo_inf = std::isinf(lo), hi_inf = std::isinf(hi);
   if (lo_inf && hi_inf) return "finite";
-  if (hi_inf) return std::string(lo_open ? "> " : ">= ") + num(lo);
-  if (lo_inf) return std::string(hi_open ? "< " : "<= ") + num(hi);
-  return std::string("in ") + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]");
+  if (hi_inf) return std::string(lo_open ? "> " : ">= ") + format_number(lo);
+  if (lo_inf) return std::string(hi_open ? "< " : "<= ") + format_number(hi);
+  return std::string("in ") + (lo_open ? "(" : "[") + format_number(lo) + ", " + format_number(hi) + (hi_open ? ")" : "]");
 }
 
 std::string json_type_name(const json& v) {
@@ -54,7 +50,7 @@ std::optional<double> JsonObject::number(const std::string& key, Range r) {
     throw SpecError(path_of(key), "expected a number, got " + json_type_name(v) + " " + quoted_excerpt(v.dump()));
   double x = v.get<double>();
   if (!r.contains(x))
-    throw SpecError(path_of(key), "must be " + r.text() + ", got " + num(x));
+    throw SpecError(path_of(key), "must be " + r.text() + ", got " + format_number(x));
   return x;
 }
 
@@ -70,7 +66,7 @@ std::optional<long long> JsonObject::integer(const std::string& key, Range r) {
     throw SpecError(path_of(key), "expected an integer, got " + json_type_name(v) + " " + quoted_excerpt(v.dump()));
   double x = v.get<double>();
   if (!r.contains(x))
-    throw SpecError(path_of(key), "must be " + r.text() + ", got " + num(x));
+    throw SpecError(path_of(key), "must be " + r.text() + ", got " + format_number(x));
   return static_cast<long long>(x);
 }
 

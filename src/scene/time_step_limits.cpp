@@ -6,17 +6,13 @@
 
 #include "contact/contact_law.h"
 #include "contact/linear_contact.h"
+#include "util/number_format.h"
 #include "util/spec_error.h"
 
 namespace shaker {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 /// The contact time of the mean particle pair's linear law (every model is calibrated to it), or
 /// throws when the dashpot is at or above critical damping: then the overlap never returns to zero
@@ -31,8 +27,8 @@ double mean_pair_contact_time(const Scene& s) {
   const double critical = 2 * std::sqrt(k * m_eff);
   if (!pp.restitution && !(nu < critical))
     throw SpecError("/materials/particle_particle/nu_n",
-                    "must be < " + num(critical) + " N s/m, the critical damping 2 sqrt(k_n m_eff) of the mean pair (m_eff " +
-                        num(m_eff) + " kg), when the time step is a fraction of the contact time: at nu_n = " + num(nu) +
+                    "must be < " + format_number(critical) + " N s/m, the critical damping 2 sqrt(k_n m_eff) of the mean pair (m_eff " +
+                        format_number(m_eff) + " kg), when the time step is a fraction of the contact time: at nu_n = " + format_number(nu) +
                         " the pair is overdamped and has no contact time (give time_step.dt, or a smaller nu_n)");
   return linear_impact(k, nu, m_eff, s.native.clamp_normal).t_c;
 }
@@ -47,10 +43,10 @@ void check_time_step_limits(const Scene& s) {
 
 void check_step_counts(const Scene& s, double dt, const std::string& field) {
   auto refuse = [&](const std::string& what, double steps, double limit, double min_dt) {
-    throw SpecError(field, "gives " + num(steps) + " " + what + " (dt = " + num(dt) + " s); at most " + num(limit) +
-                               ", so dt must be >= " + num(min_dt) + " s");
+    throw SpecError(field, "gives " + format_number(steps) + " " + what + " (dt = " + format_number(dt) + " s); at most " + format_number(limit) +
+                               ", so dt must be >= " + format_number(min_dt) + " s");
   };
-  if (!(dt > 0) || !std::isfinite(dt)) throw SpecError(field, "gives no positive time step (dt = " + num(dt) + " s)");
+  if (!(dt > 0) || !std::isfinite(dt)) throw SpecError(field, "gives no positive time step (dt = " + format_number(dt) + " s)");
   if (s.vibration.active()) {
     const double period = 1.0 / s.vibration.frequency;
     const double spc = std::ceil(period / dt);

@@ -2,6 +2,7 @@
 // reproducible across processes, a numerical failure exits 3 with status "unstable", and the
 // exit codes and help are as documented.
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -111,7 +112,7 @@ TEST(Cli, HelpAndVersionExitZeroAndUnknownOptionExitsTwo) {
 }
 
 TEST(Cli, ValidatePrintsTheBaselineContactTimeAndRestitution) {
-  auto r = test::run_shaker("validate '" + (test::source_dir() / "experiments/baseline.json").string() + "' --backend native");
+  auto r = test::run_shaker("validate '" + (test::source_dir() / "experiments/baseline.json").string() + "' --backend native --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   json v = json::parse(r.output);
   const json& law = v["backends"]["native"]["contact_law"];
@@ -132,7 +133,7 @@ TEST(Cli, SetOverridesAFieldAndSweepDryRunListsPoints) {
   EXPECT_NE(r.output.find("4 point(s)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("001_amplitude_over_d=0.5_s2"), std::string::npos) << r.output;
   auto v = test::run_shaker("validate '" + (test::source_dir() / "experiments/baseline.json").string() +
-                            "' --set vibration.gamma=1.0 --backend native");
+                            "' --set vibration.gamma=1.0 --backend native --json");
   ASSERT_EQ(v.exit_code, 0) << v.output;
   EXPECT_NEAR(json::parse(v.output)["scene"]["vibration"]["gamma"].get<double>(), 1.0, 1e-9);
 }
@@ -161,7 +162,7 @@ TEST(Cli, ValidateNotesABackendThatWouldRefuseAPointItDoesNotRunOn) {
   json spec = test::read_json(test::source_dir() / "experiments/baseline.json");
   spec["vibration"] = {{"frequency", 5}, {"gamma", 2.0}};  // Box2D's 2000 steps per cycle: too coarse here
   test::write_json(dir / "s.json", spec);
-  auto r = test::run_shaker("validate '" + (dir / "s.json").string() + "'");
+  auto r = test::run_shaker("validate '" + (dir / "s.json").string() + "' --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const json v = json::parse(r.output);
   ASSERT_TRUE(v["backends"]["box2d"].contains("would_refuse")) << v["backends"]["box2d"].dump();
@@ -169,6 +170,42 @@ TEST(Cli, ValidateNotesABackendThatWouldRefuseAPointItDoesNotRunOn) {
   spec["backend"] = "box2d";
   test::write_json(dir / "s.json", spec);
   EXPECT_EQ(test::run_shaker("validate '" + (dir / "s.json").string() + "'").exit_code, 2);
+}
+
+TEST(Cli, ValidateSummarisesTheDerivedNumbersForPeople) {
+  auto r = test::run_shaker("validate '" + (test::source_dir() / "experiments/baseline.json").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The closed forms of the mean pair (docs: t_c = 35.04 us, e = 0.800), Γ = a (2π f)^2 / g = 1.61,
+  // the snapped step and the stable bound's margin.
+  for (const char* s : {"35.04 µs mean pair", "pair 0.800", "Γ = 1.61", "14270 steps per cycle", "margin 2.9×",
+                        "--json"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  EXPECT_LT(std::count(r.output.begin(), r.output.end(), '\n'), 30);
+}
+
+TEST(Cli, ValidateWarnsOfADiameterInMillimetresGivenAsMetres) {
+  auto r = test::run_shaker("validate '" + (test::source_dir() / "experiments/baseline.json").string() +
+                            "' --set particles.diameter.min=0.9 --set particles.diameter.max=1.1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;  // legal: a warning, not an error
+  EXPECT_NE(r.output.find("! particles.diameter: a mean diameter of 1 m"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("did you give millimetres as metres?"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("! vibration.amplitude: Γ"), std::string::npos) << r.output;
+  auto j = test::run_shaker("validate '" + (test::source_dir() / "experiments/baseline.json").string() +
+                            "' --set particles.diameter.min=0.9 --set particles.diameter.max=1.1 --json");
+  const json v = json::parse(j.output);
+  ASSERT_GE(v["warnings"].size(), 2u);
+  EXPECT_EQ(v["warnings"][0]["field"], "particles.diameter");
+}
+
+TEST(Cli, ValidateOfASweepGivesOneLinePerPointAndTheTotalCost) {
+  auto r = test::run_shaker("validate '" + (test::source_dir() / "experiments/inclined_walls_refine.json").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("18 sweep points"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  017_contact_model=hertz_mindlin_wall_tilt_deg=4.5_s1: native/hertz_mindlin"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("all points: ~"), std::string::npos);
+  EXPECT_NE(r.output.find("both walls leaning 0.5°"), std::string::npos) << r.output;
 }
 
 TEST(Cli, OutThatIsAFileIsRefusedBeforeTheRun) {

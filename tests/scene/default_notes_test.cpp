@@ -49,9 +49,11 @@ TEST(DefaultNotes, ValidatePrintsThem) {
   nlohmann::json spec = test::small_shaken_bed(100, 10);
   spec["materials"].erase("particle_wall");
   test::write_json(dir / "spec.json", spec);
-  auto r = test::run_shaker("validate '" + (dir / "spec.json").string() + "'");
+  auto r = test::run_shaker("validate '" + (dir / "spec.json").string() + "' --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("\"defaults_chosen\""), std::string::npos);
+  r = test::run_shaker("validate '" + (dir / "spec.json").string() + "'");
+  EXPECT_NE(r.output.find("defaults chosen for you\n  - materials.particle_wall is not given"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("materials.particle_wall is not given"), std::string::npos);
 }
 
