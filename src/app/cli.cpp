@@ -7,6 +7,7 @@
 #include "backends/backend_table.h"
 #include "app/commands.h"
 #include "app/precision_command.h"
+#include "app/spec_reference.h"
 #include "app/stability_command.h"
 #include "util/build_info.h"
 #include "util/numerical_error.h"
@@ -113,6 +114,8 @@ int cli_main(int argc, char** argv) {
   report_cmd->add_option("dirs", report.dirs, "Run or sweep directories (searched for result.json)")->required();
   report_cmd->add_option("--out", report.out, "Report directory")->required();
 
+  auto* ref_cmd = app.add_subcommand("spec-reference", "Print the spec reference (docs/spec_reference.md), generated from the loader");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -125,6 +128,10 @@ int cli_main(int argc, char** argv) {
       return command_run(run);
     }
     if (*val_cmd) return command_validate(val);
+    if (*ref_cmd) {
+      std::cout << spec_reference_markdown();
+      return kExitOk;
+    }
     if (*bench_cmd) {
       bench.repeat_given = repeat_opt->count() > 0;
       return command_bench(bench);

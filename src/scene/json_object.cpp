@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "scene/field_docs.h"
 #include "scene/strict_json.h"
 #include "util/number_format.h"
 #include "util/spec_error.h"
@@ -37,6 +38,37 @@ std::string json_type_name(const json& v) {
   return "null";
 }
 
+namespace {
+thread_local FieldLog* active_log = nullptr;
+}
+
+FieldLog::FieldLog() { active_log = this; }
+FieldLog::~FieldLog() { active_log = nullptr; }
+
+std::string generic_pointer(const std::string& pointer) {
+  std::string out;
+  std::size_t i = 0;
+  while (i < pointer.size()) {
+    std::size_t j = pointer.find('/', i + 1);
+    if (j == std::string::npos) j = pointer.size();
+    const std::string seg = pointer.substr(i, j - i);  // "/key"
+    const bool index = seg.size() > 1 && seg.find_first_not_of("0123456789", 1) == std::string::npos;
+    out += index ? "/[]" : seg;
+    i = j;
+  }
+  return out;
+}
+
+FieldRecord* JsonObject::record(const std::string& key, const char* type, const std::string& range) const {
+  if (!active_log) return nullptr;
+  const std::string p = generic_pointer(path_of(key));
+  FieldRecord& r = active_log->fields[p];
+  r.pointer = p;
+  r.type = type;
+  if (!range.empty()) r.range = range;
+  return &r;
+}
+
 JsonObject::JsonObject(const json& j, std::string path) : j_(&j), path_(std::move(path)) {
   if (!j.is_object())
     throw SpecError(path_.empty() ? "/" : path_, "expected an object, got " + json_type_name(j));
@@ -44,6 +76,7 @@ JsonObject::JsonObject(const json& j, std::string path) : j_(&j), path_(std::mov
 
 std::optional<double> JsonObject::number(const std::string& key, Range r) {
   known_.insert(key);
+  record(key, "number", r.text());
   if (!j_->contains(key)) return std::nullopt;
   const json& v = (*j_)[key];
   if (!v.is_number())
@@ -55,11 +88,14 @@ std::optional<double> JsonObject::number(const std::string& key, Range r) {
 }
 
 double JsonObject::number(const std::string& key, Range r, double def) {
-  return number(key, r).value_or(def);
+  auto v = number(key, r);
+  if (FieldRecord* f = record(key, "number")) f->default_text = std::isfinite(def) ? format_number(def) : "";
+  return v.value_or(def);
 }
 
 std::optional<long long> JsonObject::integer(const std::string& key, Range r) {
   known_.insert(key);
+  record(key, "integer", r.text());
   if (!j_->contains(key)) return std::nullopt;
   const json& v = (*j_)[key];
   if (!v.is_number_integer() && !(v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()))
@@ -71,11 +107,14 @@ std::optional<long long> JsonObject::integer(const std::string& key, Range r) {
 }
 
 long long JsonObject::integer(const std::string& key, Range r, long long def) {
-  return integer(key, r).value_or(def);
+  auto v = integer(key, r);
+  if (FieldRecord* f = record(key, "integer")) f->default_text = std::to_string(def);
+  return v.value_or(def);
 }
 
 bool JsonObject::boolean(const std::string& key, bool def) {
   known_.insert(key);
+  if (FieldRecord* f = record(key, "boolean")) f->default_text = def ? "true" : "false";
   if (!j_->contains(key)) return def;
   const json& v = (*j_)[key];
   if (!v.is_boolean())
@@ -91,6 +130,7 @@ static std::string join(const std::vector<std::string>& v) {
 
 std::optional<std::string> JsonObject::string(const std::string& key, const std::vector<std::string>& allowed) {
   known_.insert(key);
+  if (FieldRecord* f = record(key, "string")) f->allowed = allowed;
   if (!j_->contains(key)) return std::nullopt;
   const json& v = (*j_)[key];
   if (!v.is_string())
@@ -107,17 +147,21 @@ std::optional<std::string> JsonObject::string(const std::string& key, const std:
 
 std::string JsonObject::string(const std::string& key, const std::vector<std::string>& allowed,
                                const std::string& def) {
-  return string(key, allowed).value_or(def);
+  auto v = string(key, allowed);
+  if (FieldRecord* f = record(key, "string")) f->default_text = def.empty() ? "\"\"" : def;
+  return v.value_or(def);
 }
 
 std::optional<JsonObject> JsonObject::object(const std::string& key) {
   known_.insert(key);
+  record(key, "object");
   if (!j_->contains(key)) return std::nullopt;
   return JsonObject((*j_)[key], path_of(key));
 }
 
 const json* JsonObject::raw(const std::string& key) {
   known_.insert(key);
+  if (active_log && !active_log->fields.count(generic_pointer(path_of(key)))) record(key, "any");
   if (!j_->contains(key)) return nullptr;
   return &(*j_)[key];
 }
@@ -139,8 +183,9 @@ void JsonObject::finish() const {
     if (known_.count(it.key())) continue;
     // A long key is quoted cut short and gets no did-you-mean (it is no typo of a known key).
     std::string hint = it.key().size() > 60 ? "" : did_you_mean(it.key(), known);
+    const std::string ref = hint.empty() ? "" : "; see docs/spec_reference.md#" + field_anchor(generic_pointer(path_of(hint)));
     throw SpecError(path_of(quoted_excerpt(it.key())), "unknown key" + (hint.empty() ? "" : "; did you mean \"" + hint + "\"?") +
-                                           " (allowed here: " + join(known) + ")");
+                                           " (allowed here: " + join(known) + ref + ")");
   }
 }
 

@@ -4,6 +4,7 @@
 // naming the JSON pointer of the offending value.
 
 #include <limits>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -25,6 +26,30 @@ struct Range {
   bool contains(double v) const;
   std::string text() const;  ///< e.g. "> 0", "in (0, 1]"
 };
+
+/// A field as the loader reads it: its JSON pointer (array indices as "[]"), type, allowed range or
+/// values, and default. The loader's getters are the spec's field table: the spec reference
+/// (docs/spec_reference.md) is generated from what they record.
+struct FieldRecord {
+  std::string pointer;
+  std::string type;                  ///< "number", "integer", "boolean", "string", "object", "any"
+  std::string range;                 ///< "> 0", "in [0, 1]"; empty: any finite value or not a number
+  std::vector<std::string> allowed;  ///< a string's allowed values (empty: any)
+  std::string default_text;          ///< the getter's default; empty: none (absent means "not set")
+};
+
+/// While one is alive, every JsonObject getter on this thread records the field it reads.
+class FieldLog {
+ public:
+  FieldLog();
+  ~FieldLog();
+  FieldLog(const FieldLog&) = delete;
+  FieldLog& operator=(const FieldLog&) = delete;
+  std::map<std::string, FieldRecord> fields;  ///< by pointer
+};
+
+/// `pointer` with every array index replaced by "[]" ("/particles/list/3/x" -> "/particles/list/[]/x").
+std::string generic_pointer(const std::string& pointer);
 
 class JsonObject {
  public:
@@ -52,6 +77,7 @@ class JsonObject {
   void finish() const;
 
  private:
+  FieldRecord* record(const std::string& key, const char* type, const std::string& range = "") const;
   const nlohmann::json* j_;
   std::string path_;
   std::set<std::string> known_;
