@@ -37,7 +37,7 @@ Figure answer_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputF
     n_points += n;
     const std::string file = "c" + std::to_string(k) + ".dat";
     data.emplace_back(file, d.str());
-    plot << (k ? ", " : "plot ") << "'" << file << "' using 1:2:3:4:5:6 with xyerrorbars pt " << (5 + 2 * (k % 4))
+    plot << (k ? ", " : "plot ") << "'" << file << "' using 1:2:3:4:5:6 with xyerrorbars pt " << config_point_type(c)
          << " lc rgb '" << config_colour(c) << "' title " << gp_quote(rs.configs[static_cast<std::size_t>(c)].label);
     ++k;
   }
@@ -55,11 +55,11 @@ Figure answer_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputF
   panel.title = fig.title;
   std::ostringstream s;
   s << "set title " << gp_quote(panel.title) << "\nset xlabel 'net side-wall drag / (M g)  (negative: downward)'\n"
-    << "set ylabel 'wall-band flux [particles/cycle, down > 0]'\nset key outside right top box opaque\n"
+    << "set ylabel 'wall-band flux [particles/cycle, down > 0]'\nset key below maxrows 4 box opaque font ',9'\n"
     << "set xzeroaxis lt -1\nset yzeroaxis lt -1\nset offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"
     << plot.str() << "\n";
   std::string err;
-  auto svg = gp.render(s.str(), data, 720, 440, &err);
+  auto svg = gp.render(s.str(), data, 640, 520, &err);
   if (svg) panel.svg = inline_svg(*svg, "ans_");
   else panel.skipped = err;
   fig.panels.push_back(panel);

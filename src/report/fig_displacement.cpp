@@ -1,5 +1,7 @@
 #include "report/fig_displacement.h"
 
+#include "report/point_title.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -161,7 +163,7 @@ Figure displacement_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<O
       if (it == fields.end()) continue;
       const Field& f = it->second;
       Panel panel;
-      panel.title = pt.name + " — " + rs.configs[static_cast<std::size_t>(c)].label + " (" + fmt_coverage(f.seeds, f.cycles) + ")";
+      panel.title = point_title(pt) + " — " + rs.configs[static_cast<std::size_t>(c)].label + " (" + fmt_coverage(f.seeds, f.cycles) + ")";
       std::ostringstream data;
       int arrows = 0;
       for (const auto& [k, b] : f.bins) {

@@ -1,5 +1,7 @@
 #include "report/fig_phase.h"
 
+#include "report/point_title.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -246,7 +248,7 @@ Figure phase_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<OutputFi
   int shown = 0;
   for (const auto& [negk, p] : order) {
     if (shown++ == kMaxPlottedPoints) break;
-    const std::string& pn = rs.points[static_cast<std::size_t>(p)].name;
+    const std::string pn = point_title(rs.points[static_cast<std::size_t>(p)]);
     std::vector<std::pair<int, Profile>> force, cont, ons;
     for (int c = 0; c < nc; ++c) {
       auto it = prof.find({c, p});

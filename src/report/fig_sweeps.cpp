@@ -21,6 +21,7 @@ struct Axis {
   bool lines = true;  ///< join a series' points (only when its x values are distinct)
   std::string key = "top left";  ///< where the legend sits (gnuplot "set key" position)
   std::string yrange;            ///< gnuplot "[lo:hi]", empty: gnuplot's own
+  double y_min = -INFINITY;      ///< a physical bound (w/d >= 0): error bars are cut there and marked
 };
 
 /// One panel: each series with error bars (yerrorlines), in its configuration's colour.
@@ -30,12 +31,15 @@ Panel plot_axis(const Axis& a, const std::string& id, const Gnuplot& gp) {
   std::vector<std::pair<std::string, std::string>> data;
   std::ostringstream plot;
   int k = 0;
+  std::ostringstream clipped;
   for (const auto& s : a.series) {
     std::ostringstream d;
     int n = 0;
     for (const auto& p : s.points) {
       if (!p.y.defined()) continue;
-      const double lo = p.y.has_interval() ? p.y.lo : p.y.value, hi = p.y.has_interval() ? p.y.hi : p.y.value;
+      double lo = p.y.has_interval() ? p.y.lo : p.y.value;
+      const double hi = p.y.has_interval() ? p.y.hi : p.y.value;
+      if (lo < a.y_min) lo = a.y_min, clipped << p.x << ' ' << a.y_min << '\n';
       d << p.x << ' ' << p.y.value << ' ' << lo << ' ' << hi << '\n';
       ++n;
     }
@@ -45,8 +49,8 @@ Panel plot_axis(const Axis& a, const std::string& id, const Gnuplot& gp) {
     bool distinct = a.lines;
     for (std::size_t i = 1; i < s.points.size() && distinct; ++i) distinct = s.points[i].x != s.points[i - 1].x;
     plot << (k ? ", " : "plot ") << "'" << file << "' using 1:2:3:4 with " << (distinct ? "yerrorlines" : "yerrorbars")
-         << " lw 1.5 pt " << (5 + 2 * (k % 4))
-         << " lc rgb '" << config_colour(s.config) << "' title " << gp_quote(s.label);
+         << " lw 1.5 pt " << config_point_type(s.config) << " dt " << config_dash(s.config) << " lc rgb '"
+         << config_colour(s.config) << "' title " << gp_quote(s.label);
     ++k;
   }
   if (!k) {
@@ -54,6 +58,11 @@ Panel plot_axis(const Axis& a, const std::string& id, const Gnuplot& gp) {
     return panel;
   }
   if (!a.guide.empty()) plot << ", " << a.guide << " with lines dt 2 lc rgb '#777777' title " << gp_quote(a.guide_title);
+  if (!clipped.str().empty()) {
+    data.emplace_back("clipped.dat", clipped.str());
+    plot << ", 'clipped.dat' using 1:2 with points pt 8 ps 1.6 lc rgb '#777777' title "
+         << gp_quote("interval cut at " + fmt(a.y_min) + " (physical bound)");
+  }
   std::ostringstream s;
   s << "set title " << gp_quote(a.panel) << "\nset xlabel " << gp_quote(a.xlabel) << "\nset ylabel " << gp_quote(a.ylabel)
     << "\nset key " << a.key << " box opaque\n" << (a.yrange.empty() ? "" : "set yrange " + a.yrange + "\n") << "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n" << plot.str() << "\n";
@@ -120,6 +129,7 @@ Figure width_depth_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<Ou
                           },
                           [&](int c, int p) { return cell_quantity_wall_mean(rs, c, p, "h_over_d"); }, 2, regime),
              "0.86*x", "paper: h ≈ 0.86 H", false};
+  width.y_min = depth.y_min = 0;  // a width and a height are not negative: a long error bar is cut at 0
 
   Csv wcsv({"configuration", "series", "point", "W_over_d", "H_over_d", "alpha", "w_over_d", "lo", "hi", "seeds", "cycles",
             "direction_left", "direction_right"});
@@ -273,9 +283,14 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
                            d ? crossing_text(*d, 0.0) : "n/a", std::to_string(s.points.size())});
   }
   if (!angles.rows.empty()) fig.tables.push_back(angles);
-  if (Table fit = lean_fit_table(band.series, files); !fit.rows.empty()) {
+  const std::vector<LeanFit> fits = lean_fits(band.series, rs);
+  if (Table fit = lean_fit_table(fits, files); !fit.rows.empty()) {
     fig.tables.push_back(fit);
     fig.csv_files.push_back("inclined_fit.csv");
+    double largest = 0;
+    for (const auto& s : band.series)
+      for (const auto& p : s.points) largest = std::max(largest, p.x);
+    if (std::string f = lean_fit_finding(fits, largest); !f.empty()) fig.findings.push_back(f);
   }
   fig.caption = "Both side walls leaning by θ from the vertical (positive outward: the container wider at the top; the floor "
                 "keeps its width), Table 1 otherwise. Left: the wall-band displacement (docs/observables.md, convection), the "

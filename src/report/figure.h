@@ -22,14 +22,18 @@ struct Figure {
   std::vector<Panel> panels;
   std::vector<std::string> csv_files;
   std::vector<Table> tables;
+  std::vector<std::string> findings;  ///< sentences for the report's findings, from this figure's data
 };
 
 struct OutputFile {
   std::string name, content;
 };
 
-/// A colour per configuration index, the same in every plot.
+/// A colour per configuration index, the same in every plot (Okabe-Ito: colour-blind safe), and a
+/// gnuplot point type and dash type, so that configurations whose colours repeat still differ.
 std::string config_colour(int config);
+int config_point_type(int config);
+int config_dash(int config);
 
 /// Plots drawn per figure at most (points beyond it are in the CSV files only).
 inline constexpr int kMaxPlottedPoints = 6;

@@ -1,8 +1,8 @@
 #include "report/lean_fit_table.h"
 
 #include <cmath>
+#include <map>
 
-#include "results/decay_fit.h"
 #include "results/format.h"
 
 namespace shaker::report {
@@ -17,7 +17,44 @@ std::string fmt_fitted(const FittedNumber& n, const char* unit) {
 
 }  // namespace
 
-Table lean_fit_table(const std::vector<Series>& band, std::vector<OutputFile>& files) {
+std::vector<LeanFit> lean_fits(const std::vector<Series>& band, const ResultSet& rs) {
+  std::vector<LeanFit> out;
+  for (const Series& s : band) {
+    std::vector<DecayFitPoint> points;
+    for (const SeriesPoint& p : s.points)
+      if (p.x >= 0) points.push_back(decay_fit_point(p.x, p.y));
+    LeanFit f{s.config, s.label, rs.configs[static_cast<std::size_t>(s.config)].label, fit_decay(points)};
+    if (!f.fit.ok) continue;
+    // Without a flow at vertical walls there is nothing to stop: the crossings would be noise.
+    f.flows = f.fit.y0.lo * f.fit.y0.hi > 0;
+    out.push_back(f);
+  }
+  return out;
+}
+
+std::string lean_fit_finding(const std::vector<LeanFit>& fits, double largest_lean) {
+  std::map<int, const LeanFit*> best;  // per configuration, the narrowest stop interval
+  for (const LeanFit& f : fits) {
+    if (!f.flows || !std::isfinite(f.fit.level_crossing.value)) continue;
+    const double w = f.fit.level_crossing.hi - f.fit.level_crossing.lo;
+    auto it = best.find(f.config);
+    if (it == best.end() || w < it->second->fit.level_crossing.hi - it->second->fit.level_crossing.lo) best[f.config] = &f;
+  }
+  if (best.empty()) return "";
+  std::string s = "Side walls leaning outward stop the rolls rather than reverse them: the fitted wall-band flow falls to a "
+                  "tenth of its vertical-wall value at ";
+  std::size_t i = 0;
+  bool reverses = false;
+  for (const auto& [c, f] : best) {
+    s += (i ? (i + 1 == best.size() ? " and " : ", ") : "") + fmt_fitted(f->fit.level_crossing, "°") + " (" + f->config_label + ")";
+    reverses = reverses || std::isfinite(f->fit.zero_crossing.value);
+    ++i;
+  }
+  return s + (reverses ? "; a fit changes sign (see the inclined-walls table)." :
+              "; none changes sign up to the largest lean measured, " + fmt(largest_lean) + "°.");
+}
+
+Table lean_fit_table(const std::vector<LeanFit>& fits, std::vector<OutputFile>& files) {
   Table t;
   t.caption =
       "The stop from a fit: per series the outward leans (θ ≥ 0) fitted by y(θ) = c + (y0 − c) exp(−θ/τ), "
@@ -31,14 +68,10 @@ Table lean_fit_table(const std::vector<Series>& band, std::vector<OutputFile>& f
   Csv csv({"series", "points", "tilt_min_deg", "tilt_max_deg", "y0", "y0_lo", "y0_hi", "tau_deg", "tau_lo", "tau_hi",
            "level", "level_lo", "level_hi", "stop_deg", "stop_lo", "stop_hi", "reversal_deg", "reversal_lo",
            "reversal_hi", "chi2_per_dof", "error_scale", "flows_at_zero"});
-  for (const Series& s : band) {
-    std::vector<DecayFitPoint> points;
-    for (const SeriesPoint& p : s.points)
-      if (p.x >= 0) points.push_back(decay_fit_point(p.x, p.y));
-    const DecayFit f = fit_decay(points);
-    if (!f.ok) continue;
-    // Without a flow at vertical walls there is nothing to stop: the crossings would be noise.
-    const bool flows = f.y0.lo * f.y0.hi > 0;
+  for (const LeanFit& lf : fits) {
+    const DecayFit& f = lf.fit;
+    const bool flows = lf.flows;
+    const Series s{lf.config, lf.label, "", {}};
     const std::string none = "no flow at θ = 0 (y0's interval holds 0)";
     t.rows.push_back({s.label, std::to_string(f.points) + " (" + fmt(f.x_min) + "–" + fmt(f.x_max) + "°)",
                       fmt_fitted(f.y0, ""), fmt_fitted(f.tau, "°"), fmt_fitted(f.asymptote, ""),

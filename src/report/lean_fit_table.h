@@ -5,12 +5,27 @@
 #include <vector>
 
 #include "report/figure.h"
+#include "results/decay_fit.h"
 #include "results/sweep_series.h"
 
 namespace shaker::report {
 
-/// The fit table of the band series; adds inclined_fit.csv to `files`. Empty (no rows) when no
-/// series has four outward leans with intervals.
-Table lean_fit_table(const std::vector<Series>& band, std::vector<OutputFile>& files);
+struct LeanFit {
+  int config = -1;
+  std::string label;         ///< the series (configuration and sweep family)
+  std::string config_label;  ///< the configuration alone
+  DecayFit fit;
+  bool flows = false;  ///< the fitted vertical-wall flow's interval excludes 0
+};
+
+/// The fit of every band series with four outward leans with intervals.
+std::vector<LeanFit> lean_fits(const std::vector<Series>& band, const ResultSet& rs);
+
+/// The fit table; adds inclined_fit.csv to `files`. Empty (no rows) without fits.
+Table lean_fit_table(const std::vector<LeanFit>& fits, std::vector<OutputFile>& files);
+
+/// One sentence on where the rolls stop or reverse per configuration (the narrowest stop interval
+/// of its series), or "" without a fit.
+std::string lean_fit_finding(const std::vector<LeanFit>& fits, double largest_lean);
 
 }  // namespace shaker::report

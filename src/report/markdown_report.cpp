@@ -1,6 +1,7 @@
 #include "report/markdown_report.h"
 
 #include "report/markdown_tables.h"
+#include "study/claims/claims.h"
 
 namespace shaker::report {
 
@@ -25,7 +26,23 @@ std::string figure_body(const Figure& f) {
 }  // namespace
 
 std::string markdown_report(const ReportContent& rc) {
-  std::string md = "# shaker report\n\n";
+  std::string md = "# Does the contact model change the convection?\n\n" + rc.lede + "\n\n## Findings\n\n";
+  for (const auto& f : rc.findings) md += "- " + f + "\n";
+  if (rc.findings.empty()) md += "- No finished runs to draw findings from.\n";
+  md += "\n";
+  if (!rc.verdicts.empty()) {
+    Table m;
+    m.caption = "✓ reproduced · ✗ not reproduced · ? inconclusive · – no data; the rules and numbers are in the claims table.";
+    m.header = {"claim"};
+    for (const auto& c : rc.verdicts.configs) m.header.push_back(c);
+    for (std::size_t i = 0; i < rc.verdicts.ids.size(); ++i) {
+      std::vector<std::string> row{"`" + rc.verdicts.ids[i] + "`"};
+      for (const auto& cell : rc.verdicts.cells[i]) row.push_back(verdict_mark(cell.verdict));
+      m.rows.push_back(row);
+    }
+    md += "## The paper's claims, per configuration\n\n" + markdown_table(m);
+  }
+  md += "## About this report\n\n";
   for (const auto& s : rc.summary) md += s + "\n\n";
   md += rc.plots_note + (rc.plots_drawn ? " The plots are in report.html; the data of every figure is in its CSV files." : "") + "\n\n";
 

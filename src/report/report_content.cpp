@@ -6,6 +6,8 @@
 
 #include "report/answer_table.h"
 #include "report/fig_answer.h"
+#include "report/findings.h"
+#include "report/point_title.h"
 #include "report/contact_model_table.h"
 #include "report/fig_displacement.h"
 #include "report/fig_phase.h"
@@ -18,6 +20,14 @@ namespace shaker::report {
 namespace {
 
 /// Measured cycles of a record: the largest "cycles" of its observable blocks.
+/// A path as the user would type it: relative to the working directory when it lies below it, so
+/// that the report names no directory of the machine it was made on.
+std::string shown_path(const std::filesystem::path& p) {
+  std::error_code ec;
+  const std::filesystem::path rel = std::filesystem::relative(p, std::filesystem::current_path(), ec);
+  return !ec && !rel.empty() && rel.begin()->string() != ".." ? rel.string() : p.string();
+}
+
 double run_cycles(const nlohmann::json& r) {
   double c = kNaN;
   if (r.contains("observables") && r["observables"].is_object())
@@ -33,7 +43,7 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
                             std::vector<OutputFile>& files) {
   ReportContent rc;
   std::string inputs;
-  for (const auto& i : rs.inputs) inputs += (inputs.empty() ? "`" : ", `") + i.string() + "`";
+  for (const auto& i : rs.inputs) inputs += (inputs.empty() ? "`" : ", `") + shown_path(i) + "`";
   rc.summary.push_back(std::to_string(rs.runs.size()) + " finished run(s) from " + std::to_string(rs.files_found) +
                        " result.json file(s) under " + inputs + " (" + std::to_string(rs.skipped.size()) + " skipped), in " +
                        std::to_string(rs.configs.size()) + " configuration(s) at " + std::to_string(rs.points.size()) +
@@ -51,7 +61,7 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
                        "✱ marks a difference whose interval excludes 0; n/a = undefined.");
   std::vector<std::string> warn;
   for (const auto& r : rs.runs)
-    if (r.status != "ok") warn.push_back("`" + r.dir().string() + "` (" + r.status + ")");
+    if (r.status != "ok") warn.push_back("`" + shown_path(r.dir()) + "` (" + r.status + ")");
   if (!warn.empty()) {
     std::string w = "Included with a warning status: ";
     for (std::size_t i = 0; i < warn.size(); ++i) w += (i ? ", " : "") + warn[i];
@@ -63,19 +73,19 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
 
   rc.inputs.header = {"run", "configuration", "point", "seed", "status", "cycles", "particles"};
   for (const auto& r : rs.runs)
-    rc.inputs.rows.push_back({r.dir().string(), rs.configs[static_cast<std::size_t>(r.config)].label,
+    rc.inputs.rows.push_back({shown_path(r.dir()), rs.configs[static_cast<std::size_t>(r.config)].label,
                               rs.points[static_cast<std::size_t>(r.point)].name, r.seed, r.status, fmt(run_cycles(r.result)),
                               r.result.contains("particles") ? r.result["particles"].dump() : "n/a"});
   // Work-precision runs are settings of one bed, not configurations or points (docs/report.md §1).
   for (const auto& r : rs.work_precision)
-    rc.inputs.rows.push_back({r.dir().string(), "work-precision (" + r.backend + ")", "—", r.seed, r.status,
+    rc.inputs.rows.push_back({shown_path(r.dir()), "work-precision (" + r.backend + ")", "—", r.seed, r.status,
                               fmt(run_cycles(r.result)), r.result.contains("particles") ? r.result["particles"].dump() : "n/a"});
   if (!rs.work_precision.empty())
     rc.inputs.caption = "Runs under a `work_precision` directory (configuration \"work-precision\", point —) are not "
                         "configurations or scene points: they feed only the work-precision section, not the tables, "
                         "figures or claims.";
   rc.skipped.header = {"result.json", "reason"};
-  for (const auto& s : rs.skipped) rc.skipped.rows.push_back({s.file.string(), s.reason});
+  for (const auto& s : rs.skipped) rc.skipped.rows.push_back({shown_path(s.file), s.reason});
 
   rc.configurations.header = {"configuration", "backend", "contact model", "role", "scene points", "runs"};
   for (int c = 0; c < static_cast<int>(rs.configs.size()); ++c) {
@@ -88,7 +98,7 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
     rc.configurations.rows.push_back({cf.label, cf.backend, cf.contact_model, cf.reference ? "paper model (reference)" : "",
                                       std::to_string(pts), std::to_string(runs)});
   }
-  rc.points.header = {"point", "W/d", "H/d (nominal)", "α = H/W", "a/d", "f [Hz]", "Γ", "a ω [m/s]", "μ_pw", "μ_pp", "e (pp)",
+  rc.points.header = {"point", "scene", "W/d", "H/d (nominal)", "α = H/W", "a/d", "f [Hz]", "Γ", "a ω [m/s]", "μ_pw", "μ_pp", "e (pp)",
                       "distinguishing spec fields", "configurations", "runs"};
   for (int p = 0; p < static_cast<int>(rs.points.size()); ++p) {
     const auto& pt = rs.points[static_cast<std::size_t>(p)];
@@ -98,7 +108,7 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
       cs += rs.has(c, p) ? 1 : 0;
       runs += static_cast<int>(rs.runs_at(c, p).size());
     }
-    rc.points.rows.push_back({pt.name, fmt(f.W_over_d), fmt(f.H_nominal_over_d), fmt(f.alpha()), fmt(f.a_over_d),
+    rc.points.rows.push_back({pt.name, point_title(pt).substr(0, point_title(pt).rfind(" · ")), fmt(f.W_over_d), fmt(f.H_nominal_over_d), fmt(f.alpha()), fmt(f.a_over_d),
                               fmt(f.frequency_hz), fmt(f.gamma), fmt(f.a_omega_m_s), fmt(f.mu_pw), fmt(f.mu_pp),
                               fmt(f.restitution),
                               (pt.differing.empty() ? std::string("—") : pt.differing) +
@@ -124,13 +134,10 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
   rc.claims_defined = claims.file.found && !claims.file.rows.empty();
   if (!claims.file.found) rc.claims_note = "claims not defined";
   else if (claims.file.rows.empty())
-    rc.claims_note = "claims not defined (" + claims.file.path.string() + ": " +
+    rc.claims_note = "claims not defined (" + shown_path(claims.file.path) + ": " +
                      (claims.file.error.empty() ? "the claims table is empty" : claims.file.error) + ")";
   else {
-    // The path as the user would type it: relative to the working directory when it lies below it.
-    std::error_code ec;
-    const std::filesystem::path rel = std::filesystem::relative(claims.file.path, std::filesystem::current_path(), ec);
-    const std::string shown = !ec && !rel.empty() && rel.begin()->string() != ".." ? rel.string() : claims.file.path.string();
+    const std::string shown = shown_path(claims.file.path);
     rc.claims_note = "Claims and rules read from `" + shown +
                      "`; one verdict per configuration, judged at each claim's named scene (docs/claims.md); runs at "
                      "other points are extensions with their own verdicts (details in claims.csv, column scope).";
@@ -146,6 +153,11 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
   rc.figures.push_back(phase_figure(rs, gp, files));
   rc.work_precision = work_precision_section(rs, gp, files);
   rc.stability = stability_section(rs, files);
+  rc.findings = findings(rs, claims, rc.figures);
+  rc.verdicts = verdict_matrix(rs, claims);
+  rc.lede = std::to_string(rs.runs.size()) + " runs of " + std::to_string(rs.configs.size()) + " configurations (backend / contact model) at " +
+            std::to_string(rs.points.size()) + " scene points" +
+            (rs.reference >= 0 ? "; the paper's model is " + rs.configs[static_cast<std::size_t>(rs.reference)].label : "") + ".";
   for (const auto& f : files) rc.data_files.push_back(f.name);
   return rc;
 }

@@ -12,11 +12,15 @@
 #include "results/result_set.h"
 #include "util/table.h"
 #include "report/stability_section.h"
+#include "report/verdict_matrix.h"
 #include "report/work_precision_section.h"
 
 namespace shaker::report {
 
 struct ReportContent {
+  std::vector<std::string> findings;  ///< the first screen: sentences written from the data
+  VerdictMatrix verdicts;             ///< the first screen: claims x configurations
+  std::string lede;                   ///< one line under the title: what the report covers
   std::vector<std::string> summary;  ///< paragraphs (Markdown inline: **bold**, `code`)
   std::string plots_note;
   bool plots_drawn = false;

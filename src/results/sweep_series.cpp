@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 
+#include "util/natural_order.h"
+
 namespace shaker::report {
 
 const std::vector<std::string>& width_fields() {
@@ -99,14 +101,18 @@ std::vector<Series> sweep_series(const ResultSet& rs, const std::vector<std::str
       specs.push_back(spec);
     }
     auto names = differing_leaves(specs);
+    std::vector<Series> mine;
     for (std::size_t i = 0; i < found.size(); ++i) {
       Series s = found[i].second;
       s.family = found.size() > 1 ? names[i] : "";
       const std::string& g = group_of[found[i].first];
       if (!g.empty()) s.family = g + (s.family.empty() ? "" : ", " + s.family);
       s.label = rs.configs[static_cast<std::size_t>(c)].label + (s.family.empty() ? "" : " [" + s.family + "]");
-      out.push_back(std::move(s));
+      mine.push_back(std::move(s));
     }
+    // Legends in a natural order (5, 10, 20, 30 Hz), not the order of the families' JSON text.
+    std::stable_sort(mine.begin(), mine.end(), [](const Series& a, const Series& b) { return natural_less(a.family, b.family); });
+    for (auto& s : mine) out.push_back(std::move(s));
   }
   return out;
 }

@@ -141,7 +141,8 @@ TEST(Report, SeedsOfAPointAreCombinedAsReplicates) {
   EXPECT_EQ(j["cycles"], "400");
   // Both seeds of the one scene point, one configuration.
   const std::string md = read_text(dir / "report" / "report.md");
-  EXPECT_NE(md.find("| P1 | 15 | 20 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| P1 | W/d 15, H/d 20, a/d "), std::string::npos) << md;
+  EXPECT_NE(md.find(" | 15 | 20 |"), std::string::npos) << md;
   EXPECT_NE(md.find("2 (seeds 1 2)"), std::string::npos);
 }
 
@@ -456,6 +457,38 @@ TEST(Report, InclinedWallsFitGivesTheStopOfAKnownDecay) {
   EXPECT_EQ(rows[0]["flows_at_zero"], "yes");
   const std::string md = read_text(dir / "report" / "report.md");
   EXPECT_NE(md.find("| 4.01° ["), std::string::npos) << md;
+}
+
+TEST(Report, FindingsAndTheVerdictMatrixComeFirstAndFollowTheData) {
+  test::TempDir dir;
+  fx::FakeRun ref;  // the Table 1 scene, walls going down, drag downward
+  ref.spec = fx::table1_spec();
+  ref.band = -0.09;
+  ref.write(dir / "runs" / "ref");
+  fx::FakeRun still = ref;  // another model: no resolved wall flow, drag still downward
+  still.model = "viscous_coulomb";
+  still.band = 0.001;
+  still.band_half = 0.01;
+  still.direction = "none";
+  still.write(dir / "runs" / "vc");
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = read_text(dir / "report" / "report.md");
+  EXPECT_EQ(md.find("# Does the contact model change the convection?"), 0u) << md.substr(0, 300);
+  const auto findings = md.find("## Findings"), matrix = md.find("## The paper's claims, per configuration"),
+             answer = md.find("## Wall-band flow and side-wall drag");
+  ASSERT_NE(findings, std::string::npos);
+  EXPECT_LT(findings, answer);
+  EXPECT_NE(md.find("the bed goes down at both side walls under native/paper_linear"), std::string::npos) << md.substr(0, 2000);
+  EXPECT_NE(md.find("no wall flow is resolved under native/viscous_coulomb"), std::string::npos);
+  EXPECT_NE(md.find("a downward drag comes without wall flow under native/viscous_coulomb"), std::string::npos);
+  if (matrix != std::string::npos) {  // the claims file of the source tree was found
+    EXPECT_LT(matrix, answer);
+    EXPECT_NE(md.find("| `drag_down` | ✓ | ✓ |"), std::string::npos) << md.substr(matrix, 1500);
+  }
+  const std::string html = read_text(dir / "report" / "report.html");
+  EXPECT_NE(html.find("<div id=\"findings\""), std::string::npos);
+  EXPECT_LT(html.find("<div id=\"findings\""), html.find("<details"));
 }
 
 TEST(Report, Fig4ShadesTheReferenceConfigurationsWindows) {

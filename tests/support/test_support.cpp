@@ -14,9 +14,11 @@
 
 namespace shaker::test {
 
-CommandResult run_shaker(const std::string& args) {
+CommandResult run_shaker(const std::string& args) { return run_command(std::string("'") + SHAKER_EXE + "' " + args); }
+
+CommandResult run_command(const std::string& command) {
   CommandResult r;
-  std::string cmd = std::string("'") + SHAKER_EXE + "' " + args + " 2>&1";
+  std::string cmd = command + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf;

@@ -21,6 +21,8 @@ struct CommandResult {
 
 /// Runs the built shaker executable with `args` (a shell-quoted string).
 CommandResult run_shaker(const std::string& args);
+/// Runs a shell command line.
+CommandResult run_command(const std::string& command);
 
 /// A fresh, empty directory under the system temp dir, removed by the destructor.
 class TempDir {
