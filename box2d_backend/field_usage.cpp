@@ -24,7 +24,7 @@ std::string ignore_reason(const Scene& s, const std::string& p) {
                         s.source["materials"].contains("particle_wall");
 
   // Harness-level fields: read by the runner for every backend.
-  for (const char* harness : {"/description", "/seed", "/backend", "/run", "/observables", "/outputs"})
+  for (const char* harness : {"/description", "/seed", "/backend", "/run", "/observables", "/frames", "/outputs"})
     if (starts_with(p, harness)) return "";
   if ((starts_with(p, "/container/wall_height") || starts_with(p, "/container/wall_height_over_d")) &&
       !(s.container.left || s.container.right))

@@ -126,6 +126,8 @@ std::string validate_point_summary(const json& point, bool detail) {
     return o.str();
   }
   if (!warnings.empty()) o << warnings.size() << " warning(s), listed at the end\n";
+  const bool vibrated = number(s, {"vibration", "frequency"}) > 0;
+  const bool container = s.contains("container") && s["container"].is_object();
   if (point.contains("values") && !point["values"].empty()) o << "point " << text(point, {"id"}) << "\n";
   if (s.contains("description") && !text(s, {"description"}).empty()) o << "  " << text(s, {"description"}) << "\n";
   o << "scene\n";
@@ -154,12 +156,14 @@ std::string validate_point_summary(const json& point, bool detail) {
                              g(number(s, {"vibration", "amplitude_over_d"}), "%.3g") + "), Γ = " + g(gamma, "%.3g") +
                              ", a ω = " + g(number(s, {"vibration", "a_omega_m_s"}), "%.3g") + " m/s");
   else
-    line(o, "vibration", "none (a still container)");
+    line(o, "vibration", container ? "none (a still container)" : "none");
   const json& run = s["run"];
-  std::string length = "settle " + g(number(run, {"settle", "min_time"})) + " – " + g(number(run, {"settle", "max_time"})) +
+  std::string length = !vibrated ? "a still scene of " + seconds(number(run, {"duration"})) +
+                                       (container ? " after settling" : "")
+                                 : "settle " + g(number(run, {"settle", "min_time"})) + " – " + g(number(run, {"settle", "max_time"})) +
                        " s, " + g(number(run, {"warmup_cycles"}), "%.0f") + " warm-up + " +
                        g(number(run, {"measure_cycles"}), "%.0f") + " measured cycles";
-  if (run.contains("until")) length += ", until the intervals are tight (at most " + g(number(run, {"until", "max_cycles"}), "%.0f") + ")";
+  if (vibrated && run.contains("until")) length += ", until the intervals are tight (at most " + g(number(run, {"until", "max_cycles"}), "%.0f") + ")";
   line(o, "run", length);
   std::string obs;
   for (const auto& x : s["observables"]) obs += (obs.empty() ? "" : ", ") + (x.is_string() ? x.get<std::string>() : x.dump());
@@ -170,12 +174,12 @@ std::string validate_point_summary(const json& point, bool detail) {
   else if (!text(b, {"contact_model_description"}).empty()) o << " (" << text(b, {"contact_model_description"}) << ")";
   o << "\n";
   if (law.contains("mean_pair")) {
-    line(o, "contact time", seconds(number(law, {"mean_pair", "contact_time_s"})) + " mean pair, " +
-                                seconds(number(law, {"mean_wall", "contact_time_s"})) + " mean particle on a wall");
+    line(o, "contact time", seconds(number(law, {"mean_pair", "contact_time_s"})) + " mean pair" +
+                                (container ? ", " + seconds(number(law, {"mean_wall", "contact_time_s"})) + " mean particle on a wall" : ""));
     line(o, "restitution", "pair " + g(number(law, {"mean_pair", "restitution"}), "%.3f") + " (d_min pair " +
                                g(number(law, {"d_min_pair", "restitution"}), "%.3f") + ", d_max pair " +
-                               g(number(law, {"d_max_pair", "restitution"}), "%.3f") + "), wall " +
-                               g(number(law, {"mean_wall", "restitution"}), "%.3f"));
+                               g(number(law, {"d_max_pair", "restitution"}), "%.3f") + ")" +
+                               (container ? ", wall " + g(number(law, {"mean_wall", "restitution"}), "%.3f") : ""));
   } else if (b.contains("materials")) {
     line(o, "restitution", "pair " + g(number(b, {"materials", "particle_particle", "restitution"}), "%.3f") + ", wall " +
                                g(number(b, {"materials", "particle_wall", "restitution"}), "%.3f") +
@@ -184,19 +188,21 @@ std::string validate_point_summary(const json& point, bool detail) {
   std::string step = "dt = " + seconds(dt);
   if (std::isfinite(number(b, {"time_step", "dt_over_contact_time"})))
     step += " = " + g(number(b, {"time_step", "dt_over_contact_time"}), "%.3g") + " t_c";
-  if (std::isfinite(spc)) step += ", " + g(spc, "%.0f") + " steps per cycle";
+  if (std::isfinite(spc) && vibrated) step += ", " + g(spc, "%.0f") + " steps per cycle";
   line(o, "time step", step);
   if (std::isfinite(bound))
     line(o, "stable bound", "dt < " + seconds(bound) + " (" + text(b, {"time_step", "stiffest_mode"}) + "): margin " +
                                 g(bound / dt, "%.3g") + "×" + (b["time_step"].value("stable", true) ? "" : ", ABOVE THE BOUND"));
-  line(o, "cost", "~" + seconds(cost.seconds) + " on one core at most (settling to its time limit), ~" + bytes(cost.bytes) +
-                      " of memory (estimates from docs/performance.md)");
+  line(o, "cost", "~" + seconds(cost.seconds) + " on one core" + (container ? " at most (settling to its time limit)" : "") +
+                      ", ~" + bytes(cost.bytes) + " of memory (estimates from docs/performance.md)");
   for (const auto& [name, other] : point["backends"].items()) {
     if (name == backend) continue;
     if (other.contains("would_refuse"))
       line(o, name, "would refuse this scene: " + text(other, {"would_refuse"}));
     else
-      line(o, name, "would run it at " + g(number(other, {"time_step", "steps_per_cycle"}), "%.0f") + " steps per cycle" +
+      line(o, name, "would run it" +
+                        (vibrated ? " at " + g(number(other, {"time_step", "steps_per_cycle"}), "%.0f") + " steps per cycle"
+                                  : " with dt = " + seconds(number(other, {"time_step", "dt_s"}))) +
                         (other.contains("ignored_fields") && !other["ignored_fields"].empty()
                              ? ", ignoring " + std::to_string(other["ignored_fields"].size()) + " field(s)"
                              : ""));

@@ -3,6 +3,7 @@
 // loop. The runner attaches only the observers the spec names; each says what it needs.
 // All observers are backend-independent: they see SI state and wall loads only.
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ struct RunContext {
   double mu_pw = 0;             ///< particle-wall friction coefficient of the resolved law
   double settled_height = 0;    ///< H: measured settled surface height above the floor (m)
   int measure_cycles = 0;
+  std::filesystem::path out_dir;  ///< the run's output directory (observers that write as they go: frames)
 };
 
 /// One step of the measured part of the run (called after the step).

@@ -9,6 +9,7 @@
 #include "observe/displacement_field.h"
 #include "observe/momentum_closure.h"
 #include "observe/observer.h"
+#include "observe/particle_frames.h"
 #include "observe/stability_audit.h"
 #include "observe/wall_contacts.h"
 #include "observe/wall_shear.h"
@@ -35,6 +36,7 @@ const ObserverRow kObserverTable[] = {
     {"bed_state", make<BedState>},
     {"momentum_closure", make<MomentumClosure>},
     {"stability_audit", make<StabilityAudit>},
+    {"frames", make<ParticleFrames>},
 };
 
 }  // namespace

@@ -136,6 +136,7 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
 
   // 3. Measurement with observers.
   RunContext ctx = make_run_context(scene, *backend, spc, settled_height);
+  ctx.out_dir = opt.out_dir;
   for (auto& o : observers) o->begin(ctx);
   if (vibrated) {
     struct Tick { Progress* p; long done, spc; } tick{&progress, done, spc};

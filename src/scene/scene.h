@@ -166,6 +166,17 @@ struct Box2DSettings {
   int overlap_check_interval = 4;     ///< steps between scans of the contact penetrations (docs/stability.md: cost)
 };
 
+/// Particle frames for ParaView and OVITO (observable "frames", docs/frames.md): `per_cycle` frames
+/// at evenly spaced phases of each measured cycle in [first_cycle, last_cycle], and one at the end
+/// of the last measured cycle when the range reaches it.
+struct FrameSpec {
+  int per_cycle = 8;
+  long first_cycle = 0;
+  long last_cycle = -1;  ///< inclusive; -1: the last measured cycle
+  bool vtp = true;       ///< VTK XML PolyData, one .vtp per frame and a .pvd time series
+  bool lammps = false;   ///< a LAMMPS text dump (frames.lammpstrj)
+};
+
 struct Scene {
   std::string description;
   ParticleSpec particles;
@@ -176,6 +187,7 @@ struct Scene {
   TimeStepSpec time_step;
   RunLength run;
   std::vector<std::string> observables;
+  FrameSpec frames;                ///< used when observables has "frames"
   double gravity = 9.81;           ///< m/s^2, acting in -y
   std::uint64_t seed = 1;
   std::string backend = kReferenceBackend;

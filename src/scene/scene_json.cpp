@@ -384,7 +384,33 @@ void parse_run(JsonObject o, Scene& s) {
 
 const std::vector<std::string> kObservables = {"displacement_field", "convection", "wall_shear",
                                                "wall_contacts",      "bed_state",  "momentum_closure",
-                                               "stability_audit"};
+                                               "stability_audit",    "frames"};
+
+/// frames: {"per_cycle": N, "cycles": [first, last], "formats": ["vtp", "lammps"]}.
+void parse_frames(JsonObject o, Scene& s) {
+  FrameSpec& f = s.frames;
+  f.per_cycle = static_cast<int>(o.integer("per_cycle", Range::closed(1, 100000), f.per_cycle));
+  if (const json* c = o.raw("cycles")) {
+    const std::string path = o.path_of("cycles");
+    if (!c->is_array() || c->size() != 2 || !(*c)[0].is_number_integer() || !(*c)[1].is_number_integer() ||
+        (*c)[0].get<long long>() < 0 || (*c)[1].get<long long>() < (*c)[0].get<long long>() ||
+        (*c)[1].get<long long>() > 100000000)
+      throw SpecError(path, "expected [first, last]: measured cycles, integers with 0 <= first <= last <= 1e8");
+    f.first_cycle = (*c)[0].get<long>(), f.last_cycle = (*c)[1].get<long>();
+  }
+  if (const json* fm = o.raw("formats")) {
+    const std::string path = o.path_of("formats");
+    if (!fm->is_array() || fm->empty()) throw SpecError(path, "expected a non-empty list of \"vtp\", \"lammps\"");
+    f.vtp = f.lammps = false;
+    for (std::size_t i = 0; i < fm->size(); ++i) {
+      const std::string v = (*fm)[i].is_string() ? (*fm)[i].get<std::string>() : "";
+      if (v == "vtp") f.vtp = true;
+      else if (v == "lammps") f.lammps = true;
+      else throw SpecError(path + "/" + std::to_string(i), "unknown format " + (*fm)[i].dump() + " (allowed: vtp, lammps)");
+    }
+  }
+  o.finish();
+}
 
 void parse_native(JsonObject o, Scene& s) {
   NativeSettings& n = s.native;
@@ -460,6 +486,10 @@ Scene parse_scene(const json& spec) {
       }
       s.observables.push_back(name);
     }
+  }
+  if (auto f = root.object("frames")) {
+    parse_frames(*f, s);
+    if (!s.wants("frames")) throw SpecError("/frames", "sets up frames, but /observables does not request \"frames\"");
   }
   if (auto n = root.object("native")) parse_native(*n, s);
   if (auto b = root.object("box2d")) parse_box2d(*b, s);

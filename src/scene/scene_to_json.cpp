@@ -65,6 +65,12 @@ nlohmann::json scene_to_json(const Scene& s) {
     j["run"]["until"] = u;
   }
   j["observables"] = s.observables;
+  if (s.wants("frames")) {
+    json formats = json::array();
+    if (s.frames.vtp) formats.push_back("vtp");
+    if (s.frames.lammps) formats.push_back("lammps");
+    j["frames"] = {{"per_cycle", s.frames.per_cycle}, {"cycles", {s.frames.first_cycle, s.frames.last_cycle}}, {"formats", formats}};
+  }
   j["native"] = {{"clamp_normal", s.native.clamp_normal},
                  {"coulomb_cap", s.native.coulomb_cap_abs_normal ? "abs_normal" : "positive_normal"},
                  {"skin_over_d", s.native.skin_over_d},

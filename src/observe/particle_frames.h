@@ -1,0 +1,37 @@
+#pragma once
+// Observable "frames": particle frames for ParaView and OVITO (docs/frames.md). Per frame a .vtp of
+// the discs (id, radius, velocity, spin, contact count, which walls a disc touches) and a .vtp of
+// the container's walls at that instant, both indexed by a .pvd time series; optionally a LAMMPS
+// text dump. Frames are taken at evenly spaced phases of each measured cycle of the chosen range
+// and written as they come (each file atomically); the indexes are written at the end, so a run
+// that stops early leaves frames but no index that claims more than exists.
+
+#include <string>
+#include <vector>
+
+#include "observe/observer.h"
+
+namespace shaker {
+
+class ParticleFrames : public Observer {
+ public:
+  std::string name() const override { return "frames"; }
+  int frames_per_cycle() const override { return per_cycle_; }
+  void begin(const RunContext& ctx) override;
+  void on_frame(const Frame& f) override;
+  nlohmann::json finish() override;
+
+ private:
+  void write_frame(const Frame& f);
+  RunContext ctx_;
+  FrameSpec spec_;
+  int per_cycle_ = 0;
+  long last_cycle_ = 0;
+  long spc_ = 0;
+  std::filesystem::path dir_;
+  std::vector<std::pair<double, std::string>> particles_, container_;
+  long frames_ = 0;
+  std::string dump_tmp_;
+};
+
+}  // namespace shaker
