@@ -12,9 +12,11 @@
 #include "backends/backend_table.h"
 #include "app/cli.h"
 #include "app/run_summary.h"
+#include "run/point_lock.h"
 #include "run/run.h"
 #include "run/suite.h"
 #include "run/sweep.h"
+#include "run/sweep_progress.h"
 #include "app/validate_summary.h"
 #include "scene/default_notes.h"
 #include "scene/plausibility.h"
@@ -23,6 +25,7 @@
 #include "util/number_format.h"
 #include "util/run_jobs.h"
 #include "util/spec_error.h"
+#include "util/usable_cores.h"
 
 namespace shaker {
 
@@ -109,21 +112,33 @@ int command_run(const RunArgs& a) {
   check_out_dir(out);
   std::atomic<int> worst{kExitOk};
   std::mutex print;
-  int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  // Points in parallel on the cores this process may use (a Slurm task's CPUs, the affinity mask).
+  int jobs = a.jobs > 0 ? a.jobs : usable_cores();
   if (!sweep) jobs = 1;
   jobs = std::min<int>(jobs, static_cast<int>(points.size()));
+  SweepProgress sweep_progress(sweep ? points.size() : 0, a.quiet);
   run_jobs(points.size(), jobs, [&](std::size_t i) {
     const SweepPoint& p = points[i];
     RunOptions opt;
     opt.threads = a.threads;
     opt.quiet = a.quiet || jobs > 1;
     opt.out_dir = sweep ? out / p.id : out;
-    opt.label = p.id;
+    opt.label = sweep ? p.id : std::filesystem::path(a.spec).stem().string();
     if (sweep && finished(opt.out_dir, p.spec)) {
       std::lock_guard<std::mutex> lock(print);
       if (!a.quiet) std::cerr << "skip " << p.id << " (finished)\n";
+      sweep_progress.finished(true);
       return;
     }
+    // Another process running this point (a second process on the same shard) keeps it.
+    PointLock claim(opt.out_dir);
+    if (sweep && !claim.held()) {
+      std::lock_guard<std::mutex> lock(print);
+      if (!a.quiet) std::cerr << "skip " << p.id << " (running in process " << claim.holder() << ")\n";
+      sweep_progress.finished(true);
+      return;
+    }
+    sweep_progress.started();
     const BackendEntry& entry = find_backend(scenes[i].backend, "/backend");
     if (!a.quiet) {
       for (const auto& w : plausibility_warnings(scenes[i])) {
@@ -140,9 +155,12 @@ int command_run(const RunArgs& a) {
       }
     }
     RunOutcome r = run_scene(scenes[i], entry, opt);
-    std::lock_guard<std::mutex> lock(print);
-    std::cout << summarize_result(sweep ? p.id : opt.out_dir.string(), r.result) << std::flush;
-    if (r.exit_code > worst) worst = r.exit_code;
+    {
+      std::lock_guard<std::mutex> lock(print);
+      std::cout << summarize_result(sweep ? p.id : opt.out_dir.string(), r.result) << std::flush;
+      if (r.exit_code > worst) worst = r.exit_code;
+    }
+    sweep_progress.finished(false);
   });
   return worst;
 }

@@ -9,7 +9,6 @@
 #include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>  // hardware_concurrency
 
 #include "app/cli.h"
 #include "report/markdown_tables.h"
@@ -22,6 +21,7 @@
 #include "util/host_info.h"
 #include "util/run_jobs.h"
 #include "util/spec_error.h"
+#include "util/usable_cores.h"
 
 namespace shaker {
 
@@ -74,7 +74,7 @@ int command_stability(const StabilityArgs& a) {
   std::mutex print;
   const bool show = !a.quiet && isatty(STDERR_FILENO);
   const auto t0 = std::chrono::steady_clock::now();
-  int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  int jobs = a.jobs > 0 ? a.jobs : usable_cores();
   jobs = std::min<int>(jobs, static_cast<int>(cases.size()));
 
   run_jobs(cases.size(), jobs, [&](std::size_t i) {

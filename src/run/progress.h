@@ -1,6 +1,7 @@
 #pragma once
-// Progress with rate and ETA on stderr: redrawn in place on a terminal, a plain line every
-// ~10 s otherwise; silent with --quiet or for runs shorter than a few seconds.
+// Progress with rate and ETA on stderr: redrawn in place on a terminal, one plain line every 5 %
+// otherwise; silent with --quiet or for runs shorter than a few seconds. The line names the phase
+// (settling, warm-up, measuring) and, while measuring, the cycle.
 
 #include <chrono>
 #include <string>
@@ -11,14 +12,19 @@ class Progress {
  public:
   Progress(std::string label, long total, bool quiet);
   ~Progress();
-  void update(long done);
+  /// `done` of `total` steps; `phase` names what runs; `cycle` of `cycles` (1-based) while measuring.
+  void update(long done, const char* phase = "", long cycle = 0, long cycles = 0);
   void finish();
 
  private:
   std::string label_;
   long total_;
   bool quiet_, tty_, shown_ = false;
+  int last_twentieth_ = -1;
   std::chrono::steady_clock::time_point start_, last_;
 };
+
+/// "1h02m", "3m05s", "42s": a duration as people read it.
+std::string duration_text(double seconds);
 
 }  // namespace shaker

@@ -106,7 +106,7 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
       if (settle_steps % check == 0) {
         backend->read_state(state);
         ke_pp = kinetic_energy(state) / std::max(1, n);
-        progress.update(settle_steps);
+        progress.update(settle_steps, "settling");
         if (settle_steps >= min_steps && ke_pp < scene.run.settle.ke_per_particle_over_mgd * mgd) {
           settled = true;
           break;
@@ -128,7 +128,7 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
   if (vibrated && !failed()) {
     backend->start_vibration();
     for (long s = 0; s < warm && !failed(); s += 1024) {
-      progress.update(done + s);
+      progress.update(done + s, "warm-up");
       backend->advance(std::min(1024L, warm - s));
     }
   }
@@ -139,13 +139,17 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
   ctx.out_dir = opt.out_dir;
   for (auto& o : observers) o->begin(ctx);
   if (vibrated) {
-    struct Tick { Progress* p; long done, spc; } tick{&progress, done, spc};
+    struct Tick { Progress* p; long done, spc, cycles; } tick{&progress, done, spc, scene.run.measure_cycles};
     MeasureLoop loop(*backend, observers, spc);
     loop.run(scene.run.measure_cycles, nullptr,
-             [](void* u, long c) { auto* t = static_cast<Tick*>(u); t->p->update(t->done + (c + 1) * t->spc); }, &tick);
+             [](void* u, long c) {
+               auto* t = static_cast<Tick*>(u);
+               t->p->update(t->done + (c + 1) * t->spc, "measuring", c + 1, t->cycles);
+             },
+             &tick);
   } else {
     for (long s = 0; s < measure && !failed(); s += 1024) {
-      progress.update(done + s);
+      progress.update(done + s, "running");
       backend->advance(std::min(1024L, measure - s));
     }
   }
