@@ -1,5 +1,6 @@
 #include "contact/contact_law.h"
 
+#include "contact/cluster_modes.h"
 #include "contact/kernel_dispatch.h"
 
 #include <atomic>
@@ -185,6 +186,8 @@ ResolvedContact resolve_contact(const Scene& s) {
     if (bound < r.dt_stable) r.dt_stable = bound, r.stiffest_mode = name;
   };
   const bool walls = s.container.present;
+  ClusterSprings cluster_pp, cluster_pw;
+  double zeta_max = 0;
   for (int pass = 0; pass < (walls ? 2 : 1); ++pass) {
     const PairLaw& law = pass == 0 ? r.pp : r.pw;
     double m_eff = pass == 0 ? pair_effective_mass(s, s.particles.d_min, s.particles.d_min)
@@ -199,6 +202,7 @@ ResolvedContact resolve_contact(const Scene& s) {
       nu_eff = law.nu_n * std::pow(dmax, 0.25);
     }
     double zeta = nu_eff / (2 * std::sqrt(k_eff * m_eff));
+    zeta_max = std::max(zeta_max, zeta);
     consider(pass == 0 ? "particle-particle normal (d_min pair)" : "particle-wall normal (d_min)",
              std::sqrt(k_eff / m_eff), zeta);
     // A tangential law acts only through its Coulomb cap mu F_n: with mu = 0 it exerts no force,
@@ -211,7 +215,30 @@ ResolvedContact resolve_contact(const Scene& s) {
     if (r.model.reads_param(kTangentialViscosity) && law.gamma_t > 0 && tangential_force)
       // Explicit viscous slip relaxation: stable for rate * dt < 2.
       r.dt_stable = std::min(r.dt_stable, 2.0 * m_eff / (f_rot * law.gamma_t));
+    // Several contacts at their peak at once: a Hertz contact's stiffness at the peak overlap of an
+    // impact at v_ref (the bed landing on the floor), not of the rare single impact at 4 v_ref.
+    double kc = k_eff, ktc = kt_eff;
+    if (r.model.normal == NormalModel::Hertz) {
+      const double dc = std::pow(1.25 * m_eff * r.v_ref * r.v_ref / law.k_n, 0.4);
+      kc = 1.5 * law.k_n * std::sqrt(dc), ktc = law.k_t * std::sqrt(dc);
+    }
+    const bool spring = r.model.reads_param(kTangentialStiffness) && tangential_force;
+    (pass == 0 ? cluster_pp : cluster_pw) = {kc, spring ? ktc : 0.0};
   }
+  // Several contacts at once are faster than one (cluster_modes.h): the wall-disc-disc-wall chain,
+  // the hexagonal packing and the packing on a floor, of the lightest discs, with the largest
+  // damping ratio of the contacts (the bound falls as the damping grows: the safe side).
+  const double d_min = s.particles.d_min, m_min = pair_effective_mass(s, d_min, 0);
+  const double I_min = m_min * d_min * d_min * (s.particles.inertia == Inertia::Disc ? 1.0 / 8 : 1.0 / 10);
+  if (!walls) cluster_pw = cluster_pp;
+  const ClusterModes cm = cluster_modes(cluster_pp, cluster_pw, d_min, m_min, I_min);
+  // Only the configurations the scene's discs can form: a chain needs two discs and both side
+  // walls, a packing a disc with its six neighbours.
+  const long n = s.particles.list.empty() ? s.particles.count : static_cast<long>(s.particles.list.size());
+  const bool both_walls = walls && s.container.left && s.container.right;
+  if (both_walls && n >= 2) consider("wall-disc-disc-wall chain (d_min)", cm.chain, zeta_max);
+  if (n >= 7) consider("hexagonal packing (d_min)", cm.packing, zeta_max);
+  if (n >= 7 && walls && s.container.floor) consider("hexagonal packing on the floor (d_min)", cm.floor_slab, zeta_max);
   return r;
 }
 

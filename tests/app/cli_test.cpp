@@ -177,7 +177,7 @@ TEST(Cli, ValidateSummarisesTheDerivedNumbersForPeople) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // The closed forms of the mean pair (docs: t_c = 35.04 us, e = 0.800), Γ = a (2π f)^2 / g = 1.61,
   // the snapped step and the stable bound's margin.
-  for (const char* s : {"35.04 µs mean pair", "pair 0.800", "Γ = 1.61", "14270 steps per cycle", "margin 2.9×",
+  for (const char* s : {"35.04 µs mean pair", "pair 0.800", "Γ = 1.61", "14270 steps per cycle", "margin 1.29×",
                         "--json"})
     EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
   EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;

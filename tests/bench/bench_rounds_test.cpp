@@ -18,7 +18,7 @@ using nlohmann::json;
 /// 50 particles at t_c/5: a bench of one cycle takes a few tens of milliseconds.
 json tiny_bed() {
   json spec = test::small_shaken_bed(50, 8);
-  spec["time_step"] = {{"dt", 5e-6}};
+  spec["time_step"] = {{"dt", 4e-6}};
   spec["run"]["settle"] = {{"min_time", 0.02}, {"max_time", 0.05}};
   return spec;
 }

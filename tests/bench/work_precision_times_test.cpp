@@ -21,12 +21,12 @@ namespace fs = std::filesystem;
 /// A point directory as `shaker run` leaves it, reduced to what the timing writer reads.
 void write_point(const fs::path& dir, const std::string& status) {
   json src = test::small_shaken_bed(50, 8);
-  src["time_step"] = {{"dt", 5e-6}};  // 10 000 steps per cycle at 20 Hz
+  src["time_step"] = {{"dt", 4e-6}};  // 12 500 steps per cycle at 20 Hz
   src["run"]["settle"] = {{"min_time", 0.02}, {"max_time", 0.05}};
   src["seeds"] = {1};  // a family key: dropped before benching
   fs::create_directories(dir);
   test::write_json(dir / "result.json",
-                   {{"backend", "native"}, {"status", status}, {"steps_per_cycle", 10000}, {"spec", {{"source", src}}}});
+                   {{"backend", "native"}, {"status", status}, {"steps_per_cycle", 12500}, {"spec", {{"source", src}}}});
 }
 
 TEST(WorkPrecisionTimes, WritesTheSchemaTheReportReadsAndResumes) {
@@ -48,8 +48,8 @@ TEST(WorkPrecisionTimes, WritesTheSchemaTheReportReadsAndResumes) {
   const json& e = doc["points"]["000_native"];
   EXPECT_EQ(e["backend"], "native");
   EXPECT_GT(e["s_per_simulated_cycle"].get<double>(), 0);
-  EXPECT_EQ(e["steps_per_cycle"], 10000);
-  EXPECT_DOUBLE_EQ(e["dt_s"].get<double>(), 5e-6);
+  EXPECT_EQ(e["steps_per_cycle"], 12500);
+  EXPECT_DOUBLE_EQ(e["dt_s"].get<double>(), 4e-6);
   EXPECT_EQ(e["particles"], 50);
   EXPECT_EQ(e["cycles_per_repeat"], 1);
   EXPECT_EQ(e["repeats"], 1);

@@ -31,7 +31,9 @@ TEST(StableBound, WithoutFrictionAFrictionalLawHasTheFrictionlessBound) {
 TEST(StableBound, WithFrictionTheTangentialRotationalModeIsStricter) {
   const ResolvedContact r = resolved("paper_linear", 1, 1);
   EXPECT_LT(r.dt_stable, resolved("frictionless", 1, 1).dt_stable);
-  EXPECT_NE(r.stiffest_mode.find("tangential-rotational"), std::string::npos) << r.stiffest_mode;
+  // The packing's common rotation (the tangential springs of every contact at once) is the fastest
+  // mode of Table 1's bed with friction.
+  EXPECT_EQ(r.stiffest_mode, "hexagonal packing (d_min)");
   // Friction at one kind of contact only: that contact's mode still counts.
   EXPECT_LT(resolved("paper_linear", 1, 0).dt_stable, resolved("frictionless", 1, 1).dt_stable);
 }

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 /// A two-point sweep of 50 particles, one warm-up and one measured cycle.
 json tiny_sweep() {
   json spec = test::small_shaken_bed(50, 8);
-  spec["time_step"] = {{"dt", 5e-6}};
+  spec["time_step"] = {{"dt", 4e-6}};
   spec["run"] = {{"settle", {{"min_time", 0.02}, {"max_time", 0.05}}}, {"warmup_cycles", 1}, {"measure_cycles", 2}};
   spec["sweep"] = {{"vibration.amplitude_over_d", {0.8, 1.0}}};
   return spec;

@@ -121,7 +121,9 @@ TEST(SceneSpecMessages, UnstableTimeStepGivesBothNumbers) {
   test::write_json(dir / "spec.json", spec);
   auto r = test::run_shaker("run '" + (dir / "spec.json").string() + "' --out '" + (dir / "o").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.output.find("dt = 2e-05 s exceeds the stable bound 1.01528e-05 s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("dt = 2e-05 s exceeds the stable bound 4.5146e-06 s of the stiffest mode (hexagonal packing (d_min))"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(SceneSpecMessages, TinyDtNamesTheStepsPerCycleLimitAndTheSmallestDt) {
