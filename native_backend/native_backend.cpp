@@ -78,8 +78,34 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
     sort_spatially();
     nl_.build(p_.x, p_.y, p_.r);
   }
+  limits_.energy_scale += initial_elastic_energy();
   for (std::size_t i = 0; i < n; ++i) p_.fx[i] = 0, p_.fy[i] = -s.gravity * p_.m[i], p_.tq[i] = 0;  // see kick_drift
   compute_forces();  // forces at t = 0 for the first half kick
+}
+
+double NativeBackend::initial_elastic_energy() const {
+  // A scene may start with overlaps (an explicit list, a prestressed chain): their spring energy
+  // is set free as kinetic energy, which the energy guard must not take for a blow-up. The normal
+  // springs' energy, k delta^2 / 2 (linear) or 2/5 k delta^2.5 (Hertz); generated beds start apart.
+  const bool hertz = law_.model.normal == NormalModel::Hertz;
+  auto energy = [&](double k, double delta) {
+    return delta <= 0 ? 0.0 : hertz ? 0.4 * k * std::pow(delta, 2.5) : 0.5 * k * delta * delta;
+  };
+  double e = 0;
+  const auto& start = nl_.row_start();
+  const auto& j = nl_.partner();
+  for (std::size_t i = 0; i + 1 < start.size(); ++i)
+    for (std::int32_t k = start[i]; k < start[i + 1]; ++k) {
+      const std::size_t b = static_cast<std::size_t>(j[static_cast<std::size_t>(k)]);
+      const double dx = p_.x[b] - p_.x[i], dy = p_.y[b] - p_.y[i];
+      e += energy(law_.pp.k_n, p_.r[i] + p_.r[b] - std::sqrt(dx * dx + dy * dy));
+    }
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (g_.floor) e += energy(law_.pw.k_n, p_.r[i] - (p_.y[i] - g_.y_floor));
+    if (g_.left) e += energy(law_.pw.k_n, p_.r[i] - g_.left_distance(p_.x[i], p_.y[i]));
+    if (g_.right) e += energy(law_.pw.k_n, p_.r[i] - g_.right_distance(p_.x[i], p_.y[i]));
+  }
+  return e;
 }
 
 void NativeBackend::read_state(ParticleState& out) const {

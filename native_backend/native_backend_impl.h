@@ -55,6 +55,7 @@ class NativeBackend final : public Backend {
   void sort_if_due();
   void sort_spatially();
   void fail_at_rebuild();
+  double initial_elastic_energy() const;  ///< J, the normal springs' energy of the initial overlaps
   /// The force pass: its serial preparation, one thread's share of it, and the whole of it.
   /// ForceBlock is the instantiation for the kernels, chosen once per step, never per contact.
   using ForceBlock = void (NativeBackend::*)(int thread);

@@ -13,8 +13,6 @@ namespace {
 using nlohmann::json;
 
 json chain(double dt) {
-  // The energy guard measures against the scene's energy scale, which leaves out the elastic energy
-  // of the initial overlap: a larger factor, so that only a growing mode trips a guard.
   const json pair = {{"k_n", 5289}, {"nu_n", 0}, {"k_t", 1511}, {"mu", 1.0}};
   const json wall = {{"k_n", 10580}, {"nu_n", 0}, {"k_t", 3023}, {"mu", 1.0}};
   // The discs touch the walls and overlap each other by 6 um: the chain's contacts all engaged.
@@ -24,7 +22,6 @@ json chain(double dt) {
           {"materials", {{"particle_particle", pair}, {"particle_wall", wall}}},
           {"gravity", 0},
           {"time_step", {{"dt", dt}}},
-          {"native", {{"ke_blowup_factor", 1e7}}},
           {"run", {{"duration", 4000 * dt}}}};
 }
 
