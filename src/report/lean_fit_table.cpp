@@ -4,12 +4,15 @@
 #include <map>
 
 #include "results/format.h"
+#include "results/point_values.h"
 
 namespace shaker::report {
 namespace {
 
 std::string fmt_fitted(const FittedNumber& n, const char* unit) {
   if (!std::isfinite(n.value) && !std::isfinite(n.lo)) return "none in the fit";
+  // No crossing in the fit itself, but in some resamples: how early the earliest 2.5 % put it.
+  if (!std::isfinite(n.value)) return "none (97.5 % of resamples: not before " + fmt(n.lo) + unit + ")";
   auto end = [&](double x) { return std::isinf(x) ? std::string("beyond the data") : fmt(x); };
   const std::string value = std::isfinite(n.value) ? fmt(n.value) + unit : std::string("none");
   return value + " [" + end(n.lo) + ", " + end(n.hi) + "]";
@@ -17,15 +20,47 @@ std::string fmt_fitted(const FittedNumber& n, const char* unit) {
 
 }  // namespace
 
+namespace {
+
+// One point per run: each seed with its own interval (seeds combined first would widen the interval
+// of a two-seed point by t(0.975, 1) = 12.7); the fit's error scale takes up any scatter between
+// the seeds beyond their intervals.
+void add_runs(const Series& s, const ResultSet& rs, std::vector<DecayFitPoint>& points) {
+  for (const SeriesPoint& p : s.points) {
+    if (!(p.x >= 0)) continue;
+    for (int i : rs.runs_at(s.config, p.point)) {
+      const nlohmann::json& r = rs.runs[static_cast<std::size_t>(i)].result;
+      const Combined seed = mean_of({combine_seeds({sample_of(r, wall_quantity(Wall::Left, "band_dy_rel_over_d_per_cycle"))}),
+                                     combine_seeds({sample_of(r, wall_quantity(Wall::Right, "band_dy_rel_over_d_per_cycle"))})});
+      points.push_back(decay_fit_point(p.x, seed));
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<LeanFit> lean_fits(const std::vector<Series>& band, const ResultSet& rs) {
   std::vector<LeanFit> out;
+  std::map<int, std::vector<DecayFitPoint>> all;  // per configuration, the runs of all its series
+  std::map<int, int> series_of;
   for (const Series& s : band) {
     std::vector<DecayFitPoint> points;
-    for (const SeriesPoint& p : s.points)
-      if (p.x >= 0) points.push_back(decay_fit_point(p.x, p.y));
+    add_runs(s, rs, points);
+    all[s.config].insert(all[s.config].end(), points.begin(), points.end());
+    ++series_of[s.config];
     LeanFit f{s.config, s.label, rs.configs[static_cast<std::size_t>(s.config)].label, fit_decay(points)};
     if (!f.fit.ok) continue;
     // Without a flow at vertical walls there is nothing to stop: the crossings would be noise.
+    f.flows = f.fit.y0.lo * f.fit.y0.hi > 0;
+    out.push_back(f);
+  }
+  // A configuration measured in several series (another run length, the stopping rule): one fit
+  // of all its runs as well; the findings quote it.
+  for (const auto& [c, points] : all) {
+    if (series_of[c] < 2) continue;
+    const std::string& label = rs.configs[static_cast<std::size_t>(c)].label;
+    LeanFit f{c, label + " [all runs]", label, fit_decay(points), false, true};
+    if (!f.fit.ok) continue;
     f.flows = f.fit.y0.lo * f.fit.y0.hi > 0;
     out.push_back(f);
   }
@@ -33,12 +68,11 @@ std::vector<LeanFit> lean_fits(const std::vector<Series>& band, const ResultSet&
 }
 
 std::string lean_fit_finding(const std::vector<LeanFit>& fits, double largest_lean) {
-  std::map<int, const LeanFit*> best;  // per configuration, the narrowest stop interval
+  std::map<int, const LeanFit*> best;  // per configuration: the fit of all its runs, else its one series
   for (const LeanFit& f : fits) {
     if (!f.flows || !std::isfinite(f.fit.level_crossing.value)) continue;
-    const double w = f.fit.level_crossing.hi - f.fit.level_crossing.lo;
     auto it = best.find(f.config);
-    if (it == best.end() || w < it->second->fit.level_crossing.hi - it->second->fit.level_crossing.lo) best[f.config] = &f;
+    if (it == best.end() || f.all_runs) best[f.config] = &f;
   }
   if (best.empty()) return "";
   std::string s = "Side walls leaning outward stop the rolls rather than reverse them: the fitted wall-band flow falls to a "
@@ -58,12 +92,13 @@ Table lean_fit_table(const std::vector<LeanFit>& fits, std::vector<OutputFile>& 
   Table t;
   t.caption =
       "The stop from a fit: per series the outward leans (θ ≥ 0) fitted by y(θ) = c + (y0 − c) exp(−θ/τ), "
-      "weighted least squares with each point's 95 % interval as its error (scaled up by √(χ²/dof) when the "
+      "one point per run (the wall-mean band displacement of each seed), "
+      "weighted least squares with each run's 95 % interval as its error (scaled up by √(χ²/dof) when the "
       "scatter exceeds them); intervals: 95 % percentiles of a parametric bootstrap (2 000 resamples, fixed "
       "seed). \"Stops at\" is the lean where the fitted flow falls to a tenth of its fitted vertical-wall value "
       "y0; \"reverses at\" the lean where it changes sign, which needs a level c of the other sign. "
       "\"beyond the data\": more than 2.5 % of the resamples never reach the level.";
-  t.header = {"series", "leans fitted", "y0 [d/cycle]", "decay length τ", "level c at large leans [d/cycle]",
+  t.header = {"series", "runs fitted", "y0 [d/cycle]", "decay length τ", "level c at large leans [d/cycle]",
               "stops (a tenth) at", "reverses at", "χ²/dof"};
   Csv csv({"series", "points", "tilt_min_deg", "tilt_max_deg", "y0", "y0_lo", "y0_hi", "tau_deg", "tau_lo", "tau_hi",
            "level", "level_lo", "level_hi", "stop_deg", "stop_lo", "stop_hi", "reversal_deg", "reversal_lo",

@@ -16,6 +16,7 @@ struct LeanFit {
   std::string config_label;  ///< the configuration alone
   DecayFit fit;
   bool flows = false;  ///< the fitted vertical-wall flow's interval excludes 0
+  bool all_runs = false;  ///< the fit of every run of the configuration, over its series
 };
 
 /// The fit of every band series with four outward leans with intervals.
@@ -24,8 +25,8 @@ std::vector<LeanFit> lean_fits(const std::vector<Series>& band, const ResultSet&
 /// The fit table; adds inclined_fit.csv to `files`. Empty (no rows) without fits.
 Table lean_fit_table(const std::vector<LeanFit>& fits, std::vector<OutputFile>& files);
 
-/// One sentence on where the rolls stop or reverse per configuration (the narrowest stop interval
-/// of its series), or "" without a fit.
+/// One sentence on where the rolls stop or reverse per configuration (the fit of all its runs where
+/// it has several series), or "" without a fit.
 std::string lean_fit_finding(const std::vector<LeanFit>& fits, double largest_lean);
 
 }  // namespace shaker::report

@@ -98,11 +98,13 @@ class Fitter {
   std::vector<std::vector<double>> basis_;
 };
 
-// Where c + b exp(-x / tau) equals `level` at some x >= 0; NaN where it never does.
-double crossing(const Model& m, double level) {
+// Where c + b exp(-x / tau) equals `level` within [0, x_max]; NaN where it does not (a crossing
+// beyond the largest x fitted is the model's extrapolation, not the data's).
+double crossing(const Model& m, double level, double x_max) {
   const double ratio = (level - m.c) / m.b;
   if (!(ratio > 0 && ratio <= 1)) return kNaN;
-  return -m.tau * std::log(ratio);
+  const double x = -m.tau * std::log(ratio);
+  return x <= x_max ? x : kNaN;
 }
 
 // A normal variate from the fully specified mt19937_64 (Box-Muller), so that the intervals do not
@@ -162,7 +164,7 @@ DecayFit fit_decay(const std::vector<DecayFitPoint>& points, const DecayFitOptio
   out.error_scale = std::max(1.0, std::sqrt(out.chi2_per_dof));
   auto fill = [&](const Model& mm, double& y0, double& tau, double& c, double& level, double& zero) {
     y0 = mm.c + mm.b, tau = mm.tau, c = mm.c;
-    level = crossing(mm, options.level_fraction * y0), zero = crossing(mm, 0.0);
+    level = crossing(mm, options.level_fraction * y0, out.x_max), zero = crossing(mm, 0.0, out.x_max);
   };
   fill(m, out.y0.value, out.tau.value, out.asymptote.value, out.level_crossing.value, out.zero_crossing.value);
 

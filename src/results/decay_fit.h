@@ -32,8 +32,8 @@ struct DecayFit {
   FittedNumber y0;          ///< the fitted value at x = 0
   FittedNumber tau;         ///< decay length, in units of x
   FittedNumber asymptote;   ///< c, the level at large x
-  FittedNumber level_crossing;  ///< where |y| falls to `level_fraction` of |y0| (NaN: it levels off above)
-  FittedNumber zero_crossing;   ///< where y changes sign (NaN: c has y0's sign)
+  FittedNumber level_crossing;  ///< where |y| falls to `level_fraction` of |y0| (NaN: it levels off above, or beyond x_max)
+  FittedNumber zero_crossing;   ///< where y changes sign (NaN: c has y0's sign, or beyond x_max)
   double chi2_per_dof = kNaN;
   double error_scale = 1;   ///< the errors were scaled by this (sqrt(chi2/dof) when it exceeds 1)
   int resamples = 0;
