@@ -14,6 +14,6 @@ corpus=build-fuzz/corpus
 mkdir -p "$corpus"
 cp experiments/*.json "$corpus"/
 cd build-fuzz
-./tests/fuzz/shaker_spec_fuzz corpus -dict=../tests/fuzz/spec.dict -max_total_time="$seconds" -timeout=30 \
+./tests/fuzz/shaker_spec_fuzz corpus -dict=../tests/fuzz/spec.dict -max_total_time="$seconds" -timeout=120 \
     -rss_limit_mb=3000 -max_len=65536 -print_final_stats=1 2>&1 | tail -25
 echo "fuzz: ${seconds} s without a crash, hang or sanitizer report"

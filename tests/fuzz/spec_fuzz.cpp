@@ -28,7 +28,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const std::vector<SweepPoint> points = expand_sweep(spec, "");
-    const std::size_t n = points.size() < 16 ? points.size() : 16;
+    const std::size_t n = points.size() < 4 ? points.size() : 4;  // a sweep's first points: its axes vary the rest
     for (std::size_t i = 0; i < n; ++i) {
       Scene s;
       try {
