@@ -97,7 +97,7 @@ std::vector<Series> sweep_series(const ResultSet& rs, const std::vector<std::str
       nlohmann::json spec = family_spec[f.first];
       // A stopping rule tells a family apart as a whole: "run.until=on", not its every criterion.
       const nlohmann::json::json_pointer until("/run/until");
-      if (spec.contains(until)) spec[until] = "on";
+      spec[until] = spec.contains(until) ? "on" : "off";  // "off", not "(unset)", beside a family that has one
       specs.push_back(spec);
     }
     auto names = differing_leaves(specs);
