@@ -25,9 +25,14 @@ void contacts_of(const ParticleState& s, const Scene& scene, double yc, std::vec
   auto key = [&](double x, double y) {
     return (static_cast<long long>(std::floor(y / dmax)) << 32) ^ (static_cast<long long>(std::floor(x / dmax)) & 0xffffffffLL);
   };
+  // A disc far outside any grid (a blown-up state between guard checks) has no contacts: its cell
+  // index would not fit an integer.
+  auto gridded = [&](std::size_t i) { return std::abs(s.x[i] / dmax) < 1e15 && std::abs(s.y[i] / dmax) < 1e15; };
   std::unordered_map<long long, std::vector<std::size_t>> cells;
-  for (std::size_t i = 0; i < n; ++i) cells[key(s.x[i], s.y[i])].push_back(i);
+  for (std::size_t i = 0; i < n; ++i)
+    if (gridded(i)) cells[key(s.x[i], s.y[i])].push_back(i);
   for (std::size_t i = 0; i < n; ++i) {
+    if (!gridded(i)) continue;
     const long long cx = static_cast<long long>(std::floor(s.x[i] / dmax)), cy = static_cast<long long>(std::floor(s.y[i] / dmax));
     for (long long dy = -1; dy <= 1; ++dy)
       for (long long dx = -1; dx <= 1; ++dx) {

@@ -7,7 +7,7 @@
 namespace shaker {
 
 std::string duration_text(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
+  if (!std::isfinite(s) || s < 0 || s > 1e9) return "?";  // also no rounding beyond a long
   char b[32];
   const long t = std::lround(s);
   if (t >= 3600) std::snprintf(b, sizeof b, "%ldh%02ldm", t / 3600, (t % 3600) / 60);

@@ -1,5 +1,6 @@
 #include "run/sweep_progress.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <unistd.h>
@@ -26,7 +27,8 @@ void SweepProgress::finished(bool skipped) {
   if (running_ > 0 && !skipped) --running_;
   ++done_;
   skipped_ += skipped;
-  const int twentieth = static_cast<int>(std::floor(20.0 * static_cast<double>(done_) / static_cast<double>(total_)));
+  if (total_ == 0) return;  // not a sweep: nothing to show (and no fraction of zero points)
+  const int twentieth = static_cast<int>(std::floor(20.0 * static_cast<double>(std::min(done_, total_)) / static_cast<double>(total_)));
   if (tty_ || twentieth > last_twentieth_) draw();
   last_twentieth_ = twentieth;
 }
