@@ -2,6 +2,8 @@
 
 #include "contact/cluster_modes.h"
 #include "contact/kernel_dispatch.h"
+#include "util/number_format.h"
+#include "util/spec_error.h"
 
 #include <atomic>
 #include <cmath>
@@ -146,6 +148,16 @@ ResolvedContact resolve_contact(const Scene& s) {
 
   r.pp = lin_pp, r.pw = lin_pw;
   if (r.model.normal == NormalModel::Hertz) {
+    // The calibration matches the linear law's restitution and contact time; an overdamped linear
+    // pair (zeta >= 1) has neither (the overlap never returns to zero), so there is nothing to match.
+    for (const auto& [ref, field, m] : {std::tuple{&ref_pp, "/materials/particle_particle/nu_n", m_pp},
+                                        std::tuple{&ref_pw, "/materials/particle_wall/nu_n", m_pw}})
+      if (!(ref->zeta < 1))
+        throw SpecError(field, "gives an overdamped contact (damping ratio " + format_number(ref->zeta, "%.3g") +
+                                   "), which has no restitution or contact time for " + s.contact_model +
+                                   " to be calibrated to: nu_n must be < " +
+                                   format_number(2 * std::sqrt(ref == &ref_pp ? lin_pp.k_n * m : lin_pw.k_n * m), "%.4g") +
+                                   " N s/m, the critical damping 2 sqrt(k_n m_eff) of the mean pair");
     r.pp = calibrate_hertz(r.model, lin_pp, m_pp, ref_pp.e, ref_pp.t_c, r.v_ref, r.clamp);
     r.pw = calibrate_hertz(r.model, lin_pw, m_pw, ref_pw.e, ref_pw.t_c, r.v_ref, r.clamp);
   }

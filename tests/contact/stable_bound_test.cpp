@@ -40,3 +40,21 @@ TEST(StableBound, WithFrictionTheTangentialRotationalModeIsStricter) {
 
 }  // namespace
 }  // namespace shaker
+
+namespace shaker {
+namespace {
+
+TEST(HertzCalibration, AnOverdampedReferenceIsRefusedNamingTheDashpot) {
+  // A fuzzer-found input: an overdamped wall dashpot left the Hertz calibration integrating an
+  // impact that never ends. There is no restitution or contact time to match: a SpecError.
+  json spec = test::read_json(test::source_dir() / "experiments/baseline.json");
+  spec["contact_model"] = "hertz_mindlin";
+  spec["materials"]["particle_wall"]["nu_n"] = 5.01667;
+  const auto e = test::spec_error_of([&] { resolve_contact(parse_scene(spec)); });
+  ASSERT_TRUE(e.has_value());
+  EXPECT_EQ(e->path(), "/materials/particle_wall/nu_n");
+  EXPECT_NE(std::string(e->what()).find("overdamped"), std::string::npos) << e->what();
+}
+
+}  // namespace
+}  // namespace shaker
