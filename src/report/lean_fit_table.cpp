@@ -106,9 +106,8 @@ Table lean_fit_table(const std::vector<LeanFit>& fits, std::vector<OutputFile>& 
   for (const LeanFit& lf : fits) {
     const DecayFit& f = lf.fit;
     const bool flows = lf.flows;
-    const Series s{lf.config, lf.label, "", {}};
     const std::string none = "no flow at θ = 0 (y0's interval holds 0)";
-    t.rows.push_back({s.label, std::to_string(f.points) + " (" + fmt(f.x_min) + "–" + fmt(f.x_max) + "°)",
+    t.rows.push_back({lf.label, std::to_string(f.points) + " (" + fmt(f.x_min) + "–" + fmt(f.x_max) + "°)",
                       fmt_fitted(f.y0, ""), fmt_fitted(f.tau, "°"), fmt_fitted(f.asymptote, ""),
                       flows ? fmt_fitted(f.level_crossing, "°") : none,
                       flows ? fmt_fitted(f.zero_crossing, "°") : none, fmt(f.chi2_per_dof)});
@@ -116,7 +115,7 @@ Table lean_fit_table(const std::vector<LeanFit>& fits, std::vector<OutputFile>& 
       auto cell = [](double x) { return std::isinf(x) ? std::string(x > 0 ? "inf" : "-inf") : csv_num(x); };
       return std::vector<std::string>{cell(n.value), cell(n.lo), cell(n.hi)};
     };
-    std::vector<std::string> row = {s.label, std::to_string(f.points), csv_num(f.x_min), csv_num(f.x_max)};
+    std::vector<std::string> row = {lf.label, std::to_string(f.points), csv_num(f.x_min), csv_num(f.x_max)};
     for (const FittedNumber* n : {&f.y0, &f.tau, &f.asymptote, &f.level_crossing, &f.zero_crossing})
       for (auto& cell : nums(*n)) row.push_back(cell);
     row.push_back(csv_num(f.chi2_per_dof));
