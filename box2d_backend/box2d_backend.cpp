@@ -1,5 +1,7 @@
 #include "box2d_backend/box2d_backend.h"
 
+#include "util/state_archive.h"
+
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -137,6 +139,56 @@ class Box2DBackend final : public Backend {
     return j;
   }
 
+  /// The bodies' own floats (pose and velocity in Box2D's units), the container's and the clock.
+  /// Box2D 2.4 keeps its contacts (their warm-start impulses and order) and its broad-phase tree
+  /// inside the world with no way to set them: a restored world makes them afresh, so the continued
+  /// run starts from the same bodies but is not the same bits as the uninterrupted one.
+  json save_state() const override {
+    StateArchive a;
+    json key = box2d_key();
+    a("key", key);
+    std::vector<float> x, y, angle, vx, vy, w;
+    for (const b2Body* b : particles_.body) {
+      x.push_back(b->GetPosition().x), y.push_back(b->GetPosition().y), angle.push_back(b->GetAngle());
+      vx.push_back(b->GetLinearVelocity().x), vy.push_back(b->GetLinearVelocity().y), w.push_back(b->GetAngularVelocity());
+    }
+    a("x", x), a("y", y), a("angle", angle), a("vx", vx), a("vy", vy), a("w", w);
+    std::vector<float> c;
+    if (const b2Body* b = container_.body())
+      c = {b->GetPosition().x, b->GetPosition().y, b->GetLinearVelocity().x, b->GetLinearVelocity().y};
+    a("container", c);
+    long steps = steps_;
+    a("steps", steps);
+    ContainerMotion clock = motion_;
+    a.nest("container_clock", [&](StateArchive& s) { clock.persist(s); });
+    return a.take();
+  }
+
+  RestoreOutcome restore_state(const json& saved) override {
+    const std::string afresh = "Box2D's contact cache (warm-start impulses, contact order) and broad-phase tree are made afresh";
+    if (!saved.is_object() || !saved.contains("key")) return {false, "the state holds no Box2D section: the bodies start from its particles; " + afresh};
+    if (saved["key"] != box2d_key())
+      return {false, "the state was saved by Box2D for another scene (plan or particle count): the bodies start from its particles; " + afresh};
+    StateArchive a(saved, "Box2D backend state");
+    std::vector<float> x, y, angle, vx, vy, w, c;
+    a("x", x), a("y", y), a("angle", angle), a("vx", vx), a("vy", vy), a("w", w), a("container", c);
+    a("steps", steps_);
+    a.nest("container_clock", [&](StateArchive& s) { motion_.persist(s); });
+    if (x.size() != particles_.size()) throw StateError("Box2D backend state: wrong particle count");
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      b2Body* b = particles_.body[i];
+      b->SetTransform(b2Vec2(x[i], y[i]), angle[i]);
+      b->SetLinearVelocity(b2Vec2(vx[i], vy[i]));
+      b->SetAngularVelocity(w[i]);
+    }
+    if (b2Body* b = container_.body(); b && c.size() == 4) {
+      b->SetTransform(b2Vec2(c[0], c[1]), b->GetAngle());
+      b->SetLinearVelocity(b2Vec2(c[2], c[3]));
+    }
+    return {false, "the bodies, the container and the clock are Box2D's own floats; " + afresh +
+                       ", so the continued run is not the same bits as an uninterrupted one"};
+  }
+
   long contact_count() const override {
     long n = 0;
     for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext())
@@ -145,6 +197,10 @@ class Box2DBackend final : public Backend {
   }
 
  private:
+  json box2d_key() const {
+    return json{{"particles", particles_.size()}, {"plan", plan_.to_json().dump()}};
+  }
+
   void update_listener() {
     listener_.set_material_override(plan_.materials.needs_override() ? &plan_.materials : nullptr);
     listener_.set_wall_load_recorder(recording_ ? &recorder_ : nullptr);

@@ -31,6 +31,7 @@ class ContainerBody {
   double y() const;   ///< m, the displacement of the floor face
   double vy() const;  ///< m/s, the velocity the body moved with over the last step
   const b2Body* body() const { return body_; }
+  b2Body* body() { return body_; }  ///< for a restart only: the body's pose and velocity
 
  private:
   b2Body* body_ = nullptr;

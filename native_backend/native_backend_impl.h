@@ -44,8 +44,13 @@ class NativeBackend final : public Backend {
   nlohmann::json active() const override;
   long contact_count() const override { return contacts_; }
   long neighbour_rebuilds() const override { return nl_.rebuilds(); }
+  nlohmann::json save_state() const override;
+  RestoreOutcome restore_state(const nlohmann::json& saved) override;
 
  private:
+  // Restart (native_restart.cpp).
+  nlohmann::json dynamics_key() const;  ///< what a saved state must share with this backend to be exact
+  void persist(StateArchive& a);        ///< the members a step carries to the next
   // Stages of a step (step_stages.cpp).
   /// Kick (half step) and drift of particles [i0, i1), with the rebuild test; see first_half's comment.
   bool first_half(std::size_t i0, std::size_t i1, bool pending);

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "util/state_archive.h"
+
 namespace shaker::native {
 
 class NeighbourList {
@@ -44,6 +46,12 @@ class NeighbourList {
   double skin() const { return skin_; }
   /// Bytes held (for the memory budget).
   std::size_t bytes() const;
+  /// The list, its reference positions, spring history and rebuild count: what the next step needs
+  /// (the cell grid is scratch, made again at each build).
+  void persist(StateArchive& a) {
+    a("start", start_), a("j", j_), a("i", i_), a("xi", xi_), a("rs2", rs2_);
+    a("x_ref", x_ref_), a("y_ref", y_ref_), a("rebuilds", rebuilds_);
+  }
 
  private:
   double skin_;

@@ -13,6 +13,7 @@
 #include "native_backend/neighbour_list.h"
 #include "native_backend/particle_arrays.h"
 #include "native_backend/walls.h"
+#include "util/state_archive.h"
 
 namespace shaker::native {
 
@@ -27,6 +28,10 @@ class WallCandidates {
   /// Renames the particles after the arrays were re-sorted (where[old] = new); the index stays
   /// ascending.
   void renumber(const std::vector<std::int32_t>& where);
+  void persist(StateArchive& a) {
+    a("index", index_), a("previous", previous_), a("listed", listed_);
+    a("y_floor_ref", y_floor_ref_), a("list_build", list_build_);
+  }
 
   const std::vector<std::int32_t>& index() const { return index_; }
   std::size_t bytes() const {

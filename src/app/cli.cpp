@@ -42,6 +42,14 @@ int cli_main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "Threads per run (native backend)")->check(CLI::Range(1, 256));
   run_cmd->add_option("--jobs", run.jobs, "Sweep points run in parallel (default: all cores)")->check(CLI::Range(1, 256));
   run_cmd->add_option("--shard", run.shard, "Run shard K/N of the sweep's points (K in 0..N-1)");
+  run_cmd->add_option("--checkpoint-every", run.checkpoint_every,
+                      "Write OUT/checkpoint.state every N cycles (warm-up and measured); a rerun continues from it")
+      ->check(CLI::Range(1L, 1000000000L));
+  run_cmd->add_option("--save-state", run.save_state,
+                      "Keep the bed: settled (OUT/settled.state), final (OUT/final.state) or settled,final")
+      ->check(CLI::IsMember({"settled", "final", "settled,final", "final,settled"}));
+  run_cmd->add_flag("--no-settle-cache", run.no_settle_cache,
+                    "A sweep settles every point itself (by default points that settle the same bed share one)");
   run_cmd->add_flag("--dry-run", run.dry_run, "List the sweep's points and exit");
   run_cmd->add_flag("--quiet", run.quiet, "No progress on stderr");
   run_cmd->add_flag("--allow-unstable", run.allow_unstable, "Run a time step above the stable bound");

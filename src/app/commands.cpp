@@ -124,6 +124,10 @@ int command_run(const RunArgs& a) {
     opt.quiet = a.quiet || jobs > 1;
     opt.out_dir = sweep ? out / p.id : out;
     opt.label = sweep ? p.id : std::filesystem::path(a.spec).stem().string();
+    opt.checkpoint_every = a.checkpoint_every;
+    opt.save_settled = a.save_state.find("settled") != std::string::npos;
+    opt.save_final = a.save_state.find("final") != std::string::npos;
+    if (sweep && !a.no_settle_cache) opt.settle_cache = out / ".settle-cache";
     if (sweep && finished(opt.out_dir, p.spec)) {
       std::lock_guard<std::mutex> lock(print);
       if (!a.quiet) std::cerr << "skip " << p.id << " (finished)\n";

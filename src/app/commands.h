@@ -14,6 +14,9 @@ struct RunArgs {
   int threads = 1;
   int jobs = 0;
   bool dry_run = false, quiet = false, allow_unstable = false;
+  long checkpoint_every = 0;     ///< cycles between checkpoints (0: none)
+  std::string save_state;        ///< "settled", "final" or "settled,final"
+  bool no_settle_cache = false;  ///< a sweep settles every point itself
   // A suite (experiments/suite.json) only:
   std::string tier, only;
   bool out_given = false, no_report = false;

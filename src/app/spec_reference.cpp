@@ -1,5 +1,8 @@
 #include "app/spec_reference.h"
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -8,6 +11,7 @@
 #include "backends/backend_table.h"
 #include "scene/field_docs.h"
 #include "scene/json_object.h"
+#include "scene/saved_state.h"
 #include "scene/scene_json.h"
 
 namespace shaker {
@@ -71,8 +75,25 @@ std::vector<json> coverage_specs() {
   still.erase("vibration");
   still["run"] = {{"duration", 0.01}};
   still["box2d"] = {{"static_dt", 2.5e-5}};
-  return {full, list, depth, still};
+  json saved = list;  // particles.from_state: the file is made by spec_reference_markdown
+  saved["particles"] = {{"from_state", ""}, {"density", 2500}};
+  return {full, list, depth, still, saved};
 }
+
+/// A one-disc state file for the from_state coverage spec, removed when it goes out of scope.
+struct CoverageStateFile {
+  std::filesystem::path file = std::filesystem::temp_directory_path() / ("shaker-spec-reference-" + std::to_string(::getpid()) + ".state");
+  CoverageStateFile() {
+    SavedState s;
+    s.backend = "native", s.phase = "settled", s.d_mean = 0.001;
+    s.particles = {{0.005, 0.0005, 0.001, 0, 0, 0}};
+    write_saved_state(file, s);
+  }
+  ~CoverageStateFile() {
+    std::error_code ec;
+    std::filesystem::remove(file, ec);
+  }
+};
 
 struct Use {
   std::set<std::string> used, ignored;  ///< backend display names
@@ -113,7 +134,9 @@ std::string allowed_text(const FieldRecord& r) {
 std::string spec_reference_markdown() {
   FieldLog log;
   std::map<std::string, Use> use;
-  for (const json& spec : coverage_specs()) {
+  CoverageStateFile state_file;
+  for (json spec : coverage_specs()) {
+    if (spec["particles"].contains("from_state")) spec["particles"]["from_state"] = state_file.file.string();
     const Scene s = parse_scene(spec);
     for (const auto& b : backend_table()) {
       for (const auto& f : b.used_fields(s)) use[generic_pointer(f)].used.insert(b.display_name);

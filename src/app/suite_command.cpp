@@ -37,6 +37,9 @@ int command_run_suite(const RunArgs& a) {
     run.dry_run = a.dry_run;
     run.quiet = r.quiet;
     run.allow_unstable = r.allow_unstable || a.allow_unstable;
+    run.checkpoint_every = a.checkpoint_every;
+    run.no_settle_cache = a.no_settle_cache;
+    run.save_state = a.save_state;
     return command_run(run);
   };
   hooks.report = [](const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out) {

@@ -29,6 +29,12 @@ struct NumericalFailure {
   }
 };
 
+/// How a backend took a saved state (restore_state).
+struct RestoreOutcome {
+  bool exact = false;  ///< it continues with the bits of the run that saved the state
+  std::string note;    ///< what was and was not restored, when not exact
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -70,6 +76,14 @@ class Backend {
   virtual long contact_count() const = 0;
   /// Neighbour-list rebuilds so far (0 where the backend has none of its own).
   virtual long neighbour_rebuilds() const { return 0; }
+
+  /// The dynamic state the next step needs beyond the scene (restart files): saved between steps,
+  /// never from advance()'s after_step. It carries a key of the dynamics it belongs to.
+  virtual nlohmann::json save_state() const = 0;
+  /// Restores a state this backend saved into a backend made from the scene (whose particles are
+  /// already the state's). Restores what the key allows; the outcome says whether the continued run
+  /// has the same bits as the one that saved it.
+  virtual RestoreOutcome restore_state(const nlohmann::json& saved) = 0;
 };
 
 /// Which accuracy knob of its backend a run's spec sets, and to what (the work-precision study).
@@ -91,6 +105,9 @@ struct BackendEntry {
   std::string description;
   /// Rigid bodies with impulse contacts (no overlap, no contact duration), as opposed to soft spheres.
   bool rigid = false;
+  /// A run continued from this backend's saved state has the same bits as the uninterrupted run
+  /// (restore_state is exact for the same scene); the settle cache is used only then.
+  bool exact_restart = false;
   /// The Table 1 bed's cost on the reference machine, one thread (docs/performance.md): ns per
   /// particle-step and resident bytes per particle; validate's estimates scale them.
   double reference_ns_per_particle_step = 0;

@@ -14,6 +14,7 @@ const std::vector<BackendEntry>& backend_table() {
        .display_name = "native",
        .description = "soft-sphere DEM: the paper's contact model and the other models of the table",
        .rigid = false,
+       .exact_restart = true,
        // shaker bench experiments/baseline.json --cycles 3 --threads 1: 7.7-7.9 ns; /usr/bin/time -f %M
        // of the baseline at 1 000 and 16 000 particles: 1.4 kB a particle above 7 MB.
        .reference_ns_per_particle_step = 8,
@@ -30,6 +31,7 @@ const std::vector<BackendEntry>& backend_table() {
        .display_name = "Box2D",
        .description = "Box2D 2.4.1: rigid circles, impulse-based contacts, kinematic container",
        .rigid = true,
+       .exact_restart = false,  // Box2D keeps its contact cache and broad-phase tree to itself
        // The committed Table 1 records (results/experiments/inclined_walls, result.json
        // ns_per_particle_step, two runs at a time): 2.4 us; resident memory as for native: 2.2 kB.
        .reference_ns_per_particle_step = 2400,

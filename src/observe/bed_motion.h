@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "observe/observer.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -50,6 +51,15 @@ class BedMotion {
   /// Phase span (degrees) of the trailing mean that smooths the floor excess.
   static constexpr double kSmoothingDeg = 2.0;
 
+  void persist(StateArchive& a) {
+    a("mass", mass_), a("weight", weight_), a("dt", dt_), a("impulse_scale", impulse_scale_);
+    a("prev_vc", prev_vc_), a("have_vc", have_vc_), a("peak_excess", peak_excess_), a("smooth_steps", smooth_steps_);
+    a("recent", recent_), a("recent_sum", recent_sum_), a("min_flight_steps", min_flight_steps_);
+    a("impact_cap_steps", impact_cap_steps_), a("p", p_), a("have_p", have_p_), a("u", u_);
+    a("state", state_), a("contact_state", contact_state_), a("step_window", step_window_);
+    a("flight_run", flight_run_), a("impact_steps", impact_steps_), a("landed", landed_);
+    a("landings", landings_), a("capped", capped_), a("anchors", anchors_), a("max_residual", max_residual_);
+  }
  private:
   double mass_ = 0, weight_ = 0, dt_ = 0, impulse_scale_ = 0;
   double prev_vc_ = 0;

@@ -11,6 +11,7 @@
 #include "observe/block_stats.h"
 #include "observe/observer.h"
 #include "observe/phase_bins.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -26,6 +27,12 @@ class BedState : public Observer {
   nlohmann::json finish() override;
   std::vector<std::pair<std::string, std::string>> files() const override;
 
+  void persist(StateArchive& a) override {
+    a("q", q_), a("frame_deg", frame_deg_), a("in_flight", in_flight_), a("flight_known", flight_known_);
+    a("flight_start", flight_start_), a("flight_cycle", flight_cycle_), a("flight_start_deg", flight_start_deg_);
+    a("best_len", best_len_), a("takeoff_deg", takeoff_deg_), a("landing_deg", landing_deg_);
+    a("contact_steps", contact_steps_), a("bin_steps", bin_steps_), a("steps", steps_);
+  }
  private:
   enum Q { Height = 0, Com = 1, Vrel = 2, Ke = 3, KeRel = 4 };
   static constexpr int kQ = 5;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -32,6 +33,7 @@ class BlockPlan {
   long begin(int b) const { return b * n_ / b_; }
   long end(int b) const { return (b + 1) * n_ / b_; }
 
+  void persist(StateArchive& a) { a("n", n_), a("b", b_); }
  private:
   long n_ = 0;
   int b_ = 0;

@@ -28,6 +28,7 @@
 #include "observe/observer.h"
 #include "observe/stroboscope.h"
 #include "observe/wall_band_flux.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -72,6 +73,13 @@ class ConvectionCells : public Observer {
   const Cell& right() const { return cell_[1]; }
   double bed_height() const { return H_; }
 
+  void persist(StateArchive& a) override {
+    a.nest("plan", [&](StateArchive& s) { plan_.persist(s); });
+    a.nest("stroboscope", [&](StateArchive& s) { strobe_.persist(s); });
+    a.nest("wall_band", [&](StateArchive& s) { band_.persist(s); });
+    a("lines", nl_), a("x_bins", nxb_), a("dl", dl_), a("dx", dx_);
+    a("up", up_), a("down", down_), a("block_cycles", block_cycles_), a("H", H_), a("H_source", H_source_);
+  }
  private:
   struct Counts {  ///< summed over a set of blocks
     std::vector<double> up, down;  ///< [line][xbin]

@@ -10,6 +10,7 @@
 #include "observe/block_stats.h"
 #include "observe/observer.h"
 #include "observe/stroboscope.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -36,6 +37,13 @@ class DisplacementField : public Observer {
   int nx() const { return nx_; }
   int ny() const { return ny_; }
 
+  void persist(StateArchive& a) override {
+    a.nest("plan", [&](StateArchive& s) { plan_.persist(s); });
+    a.nest("stroboscope", [&](StateArchive& s) { strobe_.persist(s); });
+    a("nx", nx_), a("ny", ny_), a("bx", bx_), a("by", by_), a("acc", acc_);
+    a("cycle_n", cycle_n_), a("cycle_dx", cycle_dx_), a("cycle_dy", cycle_dy_);
+    a("band_n", band_n_), a("band_dy", band_dy_), a("outside", outside_);
+  }
  private:
   void make_grid(const Frame& f);
 

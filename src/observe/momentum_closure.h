@@ -16,6 +16,7 @@
 #include "observe/observer.h"
 #include "observe/phase_bins.h"
 #include "backend/side_wall_frame.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -34,6 +35,12 @@ class MomentumClosure : public Observer {
   nlohmann::json finish() override;
   std::string status() const override { return status_; }
 
+  void persist(StateArchive& a) override {
+    a("impulse", impulse_), a("steps_seen", steps_seen_), a("p", p_);
+    a("side_t", side_t_), a("side_n", side_n_), a("floor_t", floor_t_), a("floor_n", floor_n_);
+    a("bin_count", bin_count_), a("max_step_side", max_step_side_), a("max_step_floor", max_step_floor_);
+    a("status", status_);
+  }
  private:
   int bins_;
   RunContext ctx_;

@@ -13,6 +13,7 @@
 #include "backend/particle_state.h"
 #include "backend/wall_loads.h"
 #include "scene/scene.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -33,6 +34,7 @@ struct RunContext {
   double settled_height = 0;    ///< H: measured settled surface height above the floor (m)
   int measure_cycles = 0;
   std::filesystem::path out_dir;  ///< the run's output directory (observers that write as they go: frames)
+  bool resuming = false;          ///< begin() is followed by persist() from a checkpoint: keep files written so far
 };
 
 /// One step of the measured part of the run (called after the step).
@@ -71,6 +73,10 @@ class Observer {
   virtual nlohmann::json finish() = 0;
   /// "ok", or "suspect" when a physical consistency check failed (with the numbers in finish()).
   virtual std::string status() const { return "ok"; }
+  /// Its accumulators, saved into or restored from a checkpoint taken between two measured cycles
+  /// (a restore follows begin()); every member that on_step or on_frame changes, so that a resumed
+  /// run has the bits of the uninterrupted one.
+  virtual void persist(StateArchive& a) = 0;
   /// Extra files (name -> CSV text) to write beside result.json.
   virtual std::vector<std::pair<std::string, std::string>> files() const { return {}; }
 };

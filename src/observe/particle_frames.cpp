@@ -72,12 +72,38 @@ void ParticleFrames::begin(const RunContext& ctx) {
   per_cycle_ = spc_ > 0 ? spec_.per_cycle : 0;
   last_cycle_ = spec_.last_cycle < 0 ? ctx.measure_cycles - 1 : std::min<long>(spec_.last_cycle, ctx.measure_cycles - 1);
   dir_ = ctx.out_dir / "frames";
+  if (spec_.lammps) dump_tmp_ = (dir_ / ".frames.lammpstrj.tmp").string();
+  if (ctx.resuming) return;  // persist() keeps the frames the checkpoint had
   // Frames of an earlier run in this directory would mix with these: start empty.
   std::filesystem::remove_all(dir_);
   std::filesystem::create_directories(dir_);
+  if (spec_.lammps) std::ofstream(dump_tmp_, std::ios::trunc);
+}
+
+void ParticleFrames::persist(StateArchive& a) {
+  std::vector<double> tp, tc;
+  for (const auto& [t, name] : particles_) tp.push_back(t);
+  for (const auto& [t, name] : container_) tc.push_back(t);
+  long dump_bytes = 0;
+  std::error_code ec;
+  if (a.saving() && spec_.lammps) dump_bytes = static_cast<long>(std::filesystem::file_size(dump_tmp_, ec));
+  a("frames", frames_), a("particle_times", tp), a("container_times", tc), a("dump_bytes", dump_bytes);
+  if (a.saving()) return;
+  particles_.clear(), container_.clear();
+  for (std::size_t k = 0; k < tp.size(); ++k) particles_.emplace_back(tp[k], numbered("particles", static_cast<long>(k), "vtp"));
+  for (std::size_t k = 0; k < tc.size(); ++k) container_.emplace_back(tc[k], numbered("container", static_cast<long>(k), "vtp"));
+  // The killed run may have written frames after its checkpoint: they are written again.
+  std::filesystem::create_directories(dir_);
+  for (const auto& e : std::filesystem::directory_iterator(dir_)) {
+    const std::string f = e.path().filename().string();
+    long k = -1;
+    if (std::sscanf(f.c_str(), "particles_%ld.vtp", &k) == 1 || std::sscanf(f.c_str(), "container_%ld.vtp", &k) == 1)
+      if (k >= frames_) std::filesystem::remove(e.path());
+  }
   if (spec_.lammps) {
-    dump_tmp_ = (dir_ / ".frames.lammpstrj.tmp").string();
-    std::ofstream(dump_tmp_, std::ios::trunc);
+    if (static_cast<long>(std::filesystem::file_size(dump_tmp_, ec)) < dump_bytes || ec)
+      throw StateError("checkpoint: the LAMMPS dump " + dump_tmp_ + " is shorter than when the checkpoint was taken");
+    std::filesystem::resize_file(dump_tmp_, static_cast<std::uintmax_t>(dump_bytes));
   }
 }
 

@@ -20,6 +20,8 @@ class ParticleFrames : public Observer {
   void begin(const RunContext& ctx) override;
   void on_frame(const Frame& f) override;
   nlohmann::json finish() override;
+  /// A checkpoint holds the frames written so far; a restore removes those a killed run wrote after it.
+  void persist(StateArchive& a) override;
 
  private:
   void write_frame(const Frame& f);

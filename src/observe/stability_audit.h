@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "observe/observer.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -30,6 +31,14 @@ class StabilityAudit : public Observer {
   nlohmann::json finish() override;
   std::string status() const override;
 
+  void persist(StateArchive& a) override {
+    a("frames_seen", frames_seen_), a("non_finite", non_finite_), a("escapes", escapes_);
+    const auto worst = [&](const char* name, Worst& w) {
+      a.nest(name, [&](StateArchive& s) { s("value", w.value), s("cycle", w.cycle), s("phase_deg", w.phase_deg), s("i", w.i), s("j", w.j); });
+    };
+    worst("overlap", overlap_), worst("energy", energy_), worst("escape", escape_);
+    a("com_sum", com_sum_), a("ke_sum", ke_sum_), a("frames_in_cycle", frames_in_cycle_);
+  }
  private:
   struct Worst {
     double value = 0;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "observe/observer.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -38,6 +39,9 @@ class Stroboscope {
   long cycle() const { return pair_cycle_; }
   bool started() const { return have_; }
 
+  void persist(StateArchive& a) {
+    a("x", x_), a("y", y_), a("cycle", cycle_), a("pair_cycle", pair_cycle_), a("have", have_);
+  }
  private:
   std::vector<double> x_, y_;
   long cycle_ = -1, pair_cycle_ = -1;

@@ -17,6 +17,7 @@
 
 #include "observe/block_stats.h"
 #include "backend/side_wall_frame.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -49,6 +50,14 @@ class WallBandFlux {
   double depth_low() const { return y_lo_; }
   double depth_high() const { return y_hi_; }
 
+  void persist(StateArchive& a) {
+    for (auto [name, f] : {std::pair{"left_wall", &left_}, std::pair{"right_wall", &right_}})
+      a.nest(name, [&](StateArchive& s) { s("nx", f->nx), s("ny", f->ny), s("tx", f->tx), s("ty", f->ty), s("x0", f->x0); });
+    a("W", W_), a("band", band_), a("y_lo", y_lo_), a("y_hi", y_hi_), a("row", row_), a("rows", rows_);
+    a("row_n", row_n_), a("row_dy", row_dy_);
+    a("band_n_left", band_n_[0]), a("band_n_right", band_n_[1]), a("band_dy_left", band_dy_[0]), a("band_dy_right", band_dy_[1]);
+    a("num_left", num_[0]), a("num_right", num_[1]), a("den_left", den_[0]), a("den_right", den_[1]);
+  }
  private:
   SideWallFrame left_, right_;
   double W_ = 0, band_ = 0, y_lo_ = 0, y_hi_ = 0, row_ = 0;

@@ -19,6 +19,7 @@
 #include "observe/block_stats.h"
 #include "observe/observer.h"
 #include "observe/phase_bins.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -37,6 +38,12 @@ class WallContacts : public Observer {
   nlohmann::json finish() override;
   std::vector<std::pair<std::string, std::string>> files() const override;
 
+  void persist(StateArchive& a) override {
+    a.nest("bed_motion", [&](StateArchive& s) { motion_.persist(s); });
+    a("bin_steps", bin_steps_), a("contacts", contacts_), a("onsets", onsets_), a("contacts_lr", contacts_lr_);
+    a("class_onsets", class_onsets_), a("class_steps", class_steps_), a("class_contacts", class_contacts_);
+    a("onsets_lr", onsets_lr_), a("steps_seen", steps_seen_);
+  }
  private:
   int bins_;
   RunContext ctx_;

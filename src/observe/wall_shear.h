@@ -21,6 +21,7 @@
 #include "observe/observer.h"
 #include "backend/side_wall_frame.h"
 #include "observe/phase_bins.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -37,6 +38,13 @@ class WallShear : public Observer {
   nlohmann::json finish() override;
   std::vector<std::pair<std::string, std::string>> files() const override;
 
+  void persist(StateArchive& a) override {
+    a.nest("bed_motion", [&](StateArchive& s) { motion_.persist(s); });
+    a("bin_steps", bin_steps_), a("tang", tang_), a("norm", norm_), a("floor", floor_);
+    a("win_steps", win_steps_), a("bin_win", bin_win_), a("down", down_), a("up", up_), a("net", net_);
+    a("left", left_), a("right", right_), a("win_imp", win_imp_), a("steps_seen", steps_seen_);
+    a("cycle_ft", cyc_ft_), a("cycle_window", cyc_win_), a("shift_imp", shift_imp_);
+  }
  private:
   int bins_;
   RunContext ctx_;

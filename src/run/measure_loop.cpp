@@ -39,7 +39,7 @@ void MeasureLoop::deliver_frames(long cycle, long step_in_cycle, bool final_fram
   }
 }
 
-void MeasureLoop::run(long cycles, double* contacts, void (*on_cycle)(void*, long), void* user) {
+void MeasureLoop::run(long cycles, double* contacts, void (*on_cycle)(void*, long), void* user, long first_cycle) {
   // The steps of a cycle before which some observer takes a frame: the backend advances in
   // stretches between them (several steps a call let it keep its threads busy across steps).
   std::vector<long> frame_steps;
@@ -47,7 +47,7 @@ void MeasureLoop::run(long cycles, double* contacts, void (*on_cycle)(void*, lon
   std::sort(frame_steps.begin(), frame_steps.end());
   frame_steps.erase(std::unique(frame_steps.begin(), frame_steps.end()), frame_steps.end());
   const double two_pi = 2 * std::numbers::pi;
-  for (long c = 0; c < cycles && !backend_.failure(); ++c) {
+  for (long c = first_cycle; c < cycles && !backend_.failure(); ++c) {
     long k = 0;  // steps of this cycle done
     const auto after_step = [&] {
       ++k;

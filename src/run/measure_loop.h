@@ -14,9 +14,11 @@ namespace shaker {
 class MeasureLoop {
  public:
   MeasureLoop(Backend& backend, std::vector<std::unique_ptr<Observer>>& observers, long steps_per_cycle);
-  /// Runs `cycles` cycles (stops early on a numerical failure); then the final frame.
-  /// `contacts`, when given, accumulates the backend's contact count per step.
-  void run(long cycles, double* contacts = nullptr, void (*on_cycle)(void*, long) = nullptr, void* user = nullptr);
+  /// Runs cycles first_cycle .. cycles - 1 (stops early on a numerical failure); then the final
+  /// frame. `contacts`, when given, accumulates the backend's contact count per step. A run resumed
+  /// from a checkpoint starts at the cycle after it.
+  void run(long cycles, double* contacts = nullptr, void (*on_cycle)(void*, long) = nullptr, void* user = nullptr,
+           long first_cycle = 0);
 
  private:
   void deliver_frames(long cycle, long step_in_cycle, bool final_frame);

@@ -28,7 +28,7 @@ bool try_create(const std::filesystem::path& f) {
 
 }  // namespace
 
-PointLock::PointLock(const std::filesystem::path& dir) : file_(dir / ".running") {
+PointLock::PointLock(const std::filesystem::path& dir, const std::string& name) : file_(dir / name) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   for (int attempt = 0; attempt < 2 && !held_; ++attempt) {

@@ -11,7 +11,7 @@ namespace shaker {
 
 class PointLock {
  public:
-  explicit PointLock(const std::filesystem::path& dir);
+  explicit PointLock(const std::filesystem::path& dir, const std::string& name = ".running");
   ~PointLock();
   PointLock(const PointLock&) = delete;
   PointLock& operator=(const PointLock&) = delete;

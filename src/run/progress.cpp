@@ -33,7 +33,7 @@ void Progress::update(long done, const char* phase, long cycle, long cycles) {
   // Short runs stay quiet; a terminal is redrawn twice a second, a log gets a line every 5 %.
   if (elapsed < 2.0 || (tty_ ? since < 0.5 : twentieth <= last_twentieth_)) return;
   last_ = now, last_twentieth_ = twentieth;
-  const double rate = done / elapsed;
+  const double rate = static_cast<double>(done - base_) / elapsed;
   const double eta = rate > 0 ? (total_ - done) / rate : NAN;
   char cyc[48] = "";
   if (cycles > 0) std::snprintf(cyc, sizeof cyc, "  cycle %ld/%ld", cycle, cycles);

@@ -15,12 +15,15 @@ class Progress {
   /// `done` of `total` steps; `phase` names what runs; `cycle` of `cycles` (1-based) while measuring.
   void update(long done, const char* phase = "", long cycle = 0, long cycles = 0);
   void finish();
+  /// A run resumed from a checkpoint starts at `done`: the rate counts only the steps run here.
+  void start_at(long done) { base_ = done; }
 
  private:
   std::string label_;
   long total_;
   bool quiet_, tty_, shown_ = false;
   int last_twentieth_ = -1;
+  long base_ = 0;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

@@ -12,6 +12,8 @@
 #include "util/atomic_write.h"
 #include "run/measure_loop.h"
 #include "run/progress.h"
+#include "run/run_state.h"
+#include "util/state_archive.h"
 #include "util/build_info.h"
 #include "util/host_info.h"
 #include "util/spec_error.h"
@@ -58,9 +60,27 @@ std::string state_hash(const ParticleState& s) {
 
 using Files = std::vector<std::pair<std::string, std::string>>;
 
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Where a run stands: what it has done, so far as a checkpoint must say it.
+enum class Stage { Begin, Settled, WarmingUp, Measuring };
+
+Stage stage_of(const std::string& phase) {
+  if (phase == "settled") return Stage::Settled;
+  if (phase == "warm-up") return Stage::WarmingUp;
+  if (phase == "measuring") return Stage::Measuring;
+  throw StateError("checkpoint: unknown phase \"" + phase + "\"");
+}
+
 /// One complete run (settle, warm up, measure); the record and the observers' files are returned,
-/// not written.
-RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOptions& opt, Files& files) {
+/// not written. It starts from its own checkpoint when out_dir has one, else from `warmed` (an
+/// earlier round's bed at the end of warm-up), else from the settle cache, else from the beginning;
+/// `warmed_out`, when given, gets the bed at the end of warm-up.
+RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOptions& opt, Files& files,
+                    const std::filesystem::path& checkpoint_file, const SavedState* warmed,
+                    std::optional<SavedState>* warmed_out) {
   auto wall_start = std::chrono::steady_clock::now();
   nlohmann::json host = host_info();
   std::unique_ptr<Backend> backend = entry.create(scene, opt.threads);  // may throw SpecError
@@ -88,65 +108,192 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
   const long settle_max = settle ? std::lround(scene.run.settle.max_time / dt) : 0;
   const long warm = vibrated ? scene.run.warmup_cycles * spc : 0;
   const long measure = vibrated ? scene.run.measure_cycles * spc : std::lround(scene.run.duration / dt);
+  const long every = vibrated ? std::max(0L, opt.checkpoint_every) : 0;
   Progress progress(opt.label.empty() ? "run" : opt.label, settle_max + warm + measure, opt.quiet);
 
   std::string status = "ok";
-  nlohmann::json settle_info;
+  nlohmann::json settle_info, restart_info;
   auto failed = [&]() { return backend->failure() != nullptr; };
+
+  // 0. Where the run starts.
+  Stage stage = Stage::Begin;
+  double settled_height = 0, elapsed_before = 0;
+  long warm_done = 0, cycles_done = 0;
+  bool shaking = false;  // the container's clock has started
+  nlohmann::json observer_states;
+  const std::string key = checkpoint_key(scene, entry.name);
+  auto restore = [&](const SavedState& s, const std::string& from) {
+    const RestoreOutcome r = s.backend == backend->name()
+                                 ? backend->restore_state(s.backend_state)
+                                 : RestoreOutcome{false, "saved by the " + s.backend + " backend: the " + backend->name() +
+                                                             " backend starts from its particles alone"};
+    restart_info = {{"from", from}, {"phase", s.phase}, {"exact", r.exact}};
+    if (!r.note.empty()) restart_info["note"] = r.note;
+    return r;
+  };
+  std::optional<SavedState> resume;
+  if (std::error_code ec; std::filesystem::exists(checkpoint_file, ec)) {
+    try {
+      SavedState s = read_saved_state(checkpoint_file);
+      if (s.backend == entry.name && s.run.value("key", "") == key) resume = std::move(s);
+    } catch (const std::exception&) {  // damaged or of another version: started afresh and overwritten
+    }
+  }
+  std::optional<SettleCacheEntry> cache;
+  if (resume) {
+    restore(*resume, "checkpoint");
+    stage = stage_of(resume->phase);
+    settle_info = resume->settle, settled_height = resume->settled_height;
+    warm_done = resume->run.value("warm_done", 0L), cycles_done = resume->run.value("cycles_done", 0L);
+    elapsed_before = resume->run.value("elapsed_s", 0.0);
+    observer_states = resume->run.value("observers", nlohmann::json::object());
+    status = resume->run.value("status", std::string("ok"));
+    shaking = stage != Stage::Settled;
+  } else if (warmed && restore(*warmed, "the first round's warm-up").exact) {
+    stage = Stage::Measuring;
+    settle_info = warmed->settle, settled_height = warmed->settled_height;
+    warm_done = warm, shaking = true;
+    status = warmed->run.value("status", std::string("ok"));
+  } else if (scene.restart) {
+    const SavedState& s = *scene.restart;
+    const RestoreOutcome r = restore(s, "state file " + scene.particles.from_state);
+    // The clock goes on only where the backend restored it; a bed that had settled is not settled again.
+    shaking = r.exact && s.phase != "settled";
+    if (s.settle.is_object() && s.settle.value("settled", false)) {
+      stage = Stage::Settled;
+      settle_info = s.settle;
+      settle_info["from_state"] = scene.particles.from_state;
+      backend->read_state(state);
+      settled_height = scene.container.present ? settled_surface_height(state, backend->container().y, scene.container.width, d) : 0;
+    }
+  } else if (settle && !opt.settle_cache.empty() && entry.exact_restart) {
+    cache.emplace(opt.settle_cache, settle_cache_key(scene, entry.name, dt));
+    if (std::optional<SavedState> s = cache->find()) {
+      if (restore(*s, "settle cache").exact) {
+        stage = Stage::Settled;
+        settle_info = s->settle, settled_height = s->settled_height;
+        restart_info["settle_wall_time_s"] = s->run.value("settle_wall_s", 0.0);
+        if (!settle_info.value("settled", true)) status = "unsettled";
+      } else {
+        restart_info = nullptr;  // the cache's key and the backend's disagree: settle here (no cache entry is trusted)
+      }
+    }
+  }
+  const long steps_at_start = backend->steps_taken();
+  if (stage != Stage::Begin) progress.start_at(settle_max + warm_done + cycles_done * spc);
+
+  int checkpoints = 0;
+  auto capture = [&](const char* phase) {
+    SavedState s = capture_state(*backend, scene, phase);
+    s.settle = settle_info, s.settled_height = settled_height;
+    return s;
+  };
+  auto checkpoint = [&](const char* phase) {
+    SavedState s = capture(phase);
+    nlohmann::json obs = nlohmann::json::object();
+    if (std::string(phase) == "measuring")
+      for (auto& o : observers) {
+        StateArchive a;
+        o->persist(a);
+        obs[o->name()] = a.take();
+      }
+    s.run = {{"key", key}, {"warm_done", warm_done}, {"cycles_done", cycles_done}, {"status", status},
+             {"elapsed_s", elapsed_before + seconds_since(wall_start)}, {"observers", obs}};
+    write_saved_state(checkpoint_file, s);
+    if (opt.interrupt_after_checkpoints > 0 && ++checkpoints >= opt.interrupt_after_checkpoints)
+      throw RunInterrupted("stopped after checkpoint " + std::to_string(checkpoints) + " (" + phase + ")");
+  };
 
   // 1. Settling in a still container.
   long settle_steps = 0;
-  bool settled = !settle;
-  if (settle) {
-    const long check = std::max(1L, std::lround(scene.run.settle.check_interval / dt));
-    const long min_steps = std::lround(scene.run.settle.min_time / dt);
-    double ke_pp = 0;
-    while (settle_steps < settle_max && !failed()) {
-      settle_steps += backend->advance(std::min(check - settle_steps % check, settle_max - settle_steps));
-      if (settle_steps % check == 0) {
-        backend->read_state(state);
-        ke_pp = kinetic_energy(state) / std::max(1, n);
-        progress.update(settle_steps, "settling");
-        if (settle_steps >= min_steps && ke_pp < scene.run.settle.ke_per_particle_over_mgd * mgd) {
-          settled = true;
-          break;
+  if (stage == Stage::Begin) {
+    bool settled = !settle;
+    if (settle) {
+      const long check = std::max(1L, std::lround(scene.run.settle.check_interval / dt));
+      const long min_steps = std::lround(scene.run.settle.min_time / dt);
+      double ke_pp = 0;
+      while (settle_steps < settle_max && !failed()) {
+        settle_steps += backend->advance(std::min(check - settle_steps % check, settle_max - settle_steps));
+        if (settle_steps % check == 0) {
+          backend->read_state(state);
+          ke_pp = kinetic_energy(state) / std::max(1, n);
+          progress.update(settle_steps, "settling");
+          if (settle_steps >= min_steps && ke_pp < scene.run.settle.ke_per_particle_over_mgd * mgd) {
+            settled = true;
+            break;
+          }
         }
       }
+      settle_info = {{"time_s", settle_steps * dt},
+                     {"settled", settled},
+                     {"ke_per_particle_over_mgd", mgd > 0 ? ke_pp / mgd : 0},
+                     {"criterion", scene.run.settle.ke_per_particle_over_mgd}};
+      if (!settled && !failed()) status = "unsettled";
     }
-    settle_info = {{"time_s", settle_steps * dt},
-                   {"settled", settled},
-                   {"ke_per_particle_over_mgd", mgd > 0 ? ke_pp / mgd : 0},
-                   {"criterion", scene.run.settle.ke_per_particle_over_mgd}};
-    if (!settled && !failed()) status = "unsettled";
+    backend->read_state(state);
+    const ContainerState c0 = backend->container();
+    settled_height = scene.container.present ? settled_surface_height(state, c0.y, scene.container.width, d) : 0;
+    stage = Stage::Settled;
+    if (!failed() && settle) {
+      SavedState s = capture("settled");
+      s.run = {{"settle_wall_s", seconds_since(wall_start)}};
+      if (cache) cache->store(s);
+      if (opt.save_settled) write_saved_state(opt.out_dir / "settled.state", s);
+    }
+    if (!failed() && every > 0) checkpoint("settled");
+  } else if (stage == Stage::Settled && opt.save_settled && !failed()) {
+    write_saved_state(opt.out_dir / "settled.state", capture("settled"));
   }
-  backend->read_state(state);
-  const ContainerState c0 = backend->container();
-  const double settled_height = scene.container.present ? settled_surface_height(state, c0.y, scene.container.width, d) : 0;
 
   // 2. Warm-up cycles.
   long done = settle_max;
-  if (vibrated && !failed()) {
-    backend->start_vibration();
-    for (long s = 0; s < warm && !failed(); s += 1024) {
-      progress.update(done + s, "warm-up");
-      backend->advance(std::min(1024L, warm - s));
+  if (vibrated && !failed() && stage != Stage::Measuring) {
+    if (!shaking) backend->start_vibration(), shaking = true;
+    stage = Stage::WarmingUp;
+    const long chunk = every > 0 ? every * spc : 1024;
+    while (warm_done < warm && !failed()) {
+      progress.update(done + warm_done, "warm-up");
+      warm_done += backend->advance(std::min(chunk - warm_done % chunk, warm - warm_done));
+      if (every > 0 && warm_done < warm && warm_done % chunk == 0 && !failed()) checkpoint("warm-up");
     }
   }
   done += warm;
+  if (warmed_out && vibrated && !failed() && stage == Stage::WarmingUp) {
+    *warmed_out = capture("warm-up");
+    (*warmed_out)->run = {{"status", status}};
+  }
 
   // 3. Measurement with observers.
   RunContext ctx = make_run_context(scene, *backend, spc, settled_height);
   ctx.out_dir = opt.out_dir;
+  ctx.resuming = resume && stage == Stage::Measuring;
   for (auto& o : observers) o->begin(ctx);
+  if (ctx.resuming)
+    for (auto& o : observers) {
+      if (!observer_states.contains(o->name())) throw StateError("checkpoint: no state of the observer " + o->name());
+      StateArchive a(observer_states[o->name()], "checkpoint: observer " + o->name());
+      o->persist(a);
+    }
   if (vibrated) {
-    struct Tick { Progress* p; long done, spc, cycles; } tick{&progress, done, spc, scene.run.measure_cycles};
+    if (stage == Stage::WarmingUp && every > 0 && !failed()) {
+      stage = Stage::Measuring;
+      checkpoint("measuring");
+    }
+    struct Tick {
+      Progress* p;
+      long done, spc, cycles, every;
+      long* cycles_done;
+      std::function<void()> checkpoint;
+    } tick{&progress, done, spc, scene.run.measure_cycles, every, &cycles_done, [&] { checkpoint("measuring"); }};
     MeasureLoop loop(*backend, observers, spc);
     loop.run(scene.run.measure_cycles, nullptr,
              [](void* u, long c) {
                auto* t = static_cast<Tick*>(u);
+               *t->cycles_done = c + 1;
                t->p->update(t->done + (c + 1) * t->spc, "measuring", c + 1, t->cycles);
+               if (t->every > 0 && (c + 1) % t->every == 0 && c + 1 < t->cycles) t->checkpoint();
              },
-             &tick);
+             &tick, cycles_done);
   } else {
     for (long s = 0; s < measure && !failed(); s += 1024) {
       progress.update(done + s, "running");
@@ -168,8 +315,11 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
     out.exit_code = 3;
     out.result["failure"] = f->to_json();
   }
-  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall_here = seconds_since(wall_start);
+  const double wall = elapsed_before + wall_here;
   backend->read_state(state);
+  if (opt.save_final && !failed()) write_saved_state(opt.out_dir / "final.state", capture("final"));
+  const long steps_here = backend->steps_taken() - steps_at_start;
   nlohmann::json& r = out.result;
   r["schema_version"] = 1;
   r["status"] = status;
@@ -189,10 +339,12 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
   r["wall_time_s"] = wall;
   r["steps"] = backend->steps_taken();
   r["particles"] = n;
-  r["ns_per_particle_step"] = backend->steps_taken() > 0 && n > 0 ? wall * 1e9 / (static_cast<double>(backend->steps_taken()) * n) : 0;
+  // The speed of what this process ran (a run from a checkpoint or the settle cache ran less).
+  r["ns_per_particle_step"] = steps_here > 0 && n > 0 ? wall_here * 1e9 / (static_cast<double>(steps_here) * n) : 0;
   r["dt_s"] = dt;
   r["steps_per_cycle"] = spc;
   r["settle"] = settle_info;
+  if (!restart_info.is_null()) r["restart"] = restart_info;
   r["settled_height_m"] = settled_height;
   r["settled_height_over_d"] = settled_height / d;
   r["bed_mass_kg"] = bed_mass;
@@ -271,35 +423,67 @@ void write_run(const RunOptions& opt, const Files& files, const nlohmann::json& 
 RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOptions& opt) {
   Files files;
   if (!scene.run.until.active()) {
-    RunOutcome out = run_once(scene, entry, opt, files);
+    const std::filesystem::path checkpoint = opt.out_dir / "checkpoint.state";
+    RunOutcome out = run_once(scene, entry, opt, files, checkpoint, nullptr, nullptr);
     write_run(opt, files, out.result);
+    std::error_code ec;
+    std::filesystem::remove(checkpoint, ec);
     return out;
   }
   // The stopping rule: rounds of measure_cycles, 2 x, 4 x, ... (capped at max_cycles), each a
-  // complete run from the same seed, until every interval is tight enough.
+  // complete run from the same seed, until every interval is tight enough. Every round settles and
+  // warms up the same bed: with an exact restart the later rounds start from the first round's bed
+  // at the end of warm-up (the same bits, less time). A round that ended is noted in
+  // out_dir/rounds.state, so a killed rule goes on from its last round's checkpoint.
   Scene s = scene;
   int cycles = scene.run.measure_cycles;
   nlohmann::json rounds = nlohmann::json::array();
   double machine_time = 0;
   RunOutcome out;
   std::string reason;
+  std::optional<SavedState> warmed;
+  const std::filesystem::path rounds_file = opt.out_dir / "rounds.state";
+  nlohmann::json finished = nlohmann::json::object();  // checkpoint key of a round -> its outcome
+  if (std::error_code ec; std::filesystem::exists(rounds_file, ec)) {
+    try {
+      finished = read_saved_state(rounds_file).run.value("rounds", nlohmann::json::object());
+    } catch (const std::exception&) {
+    }
+  }
+  std::vector<std::filesystem::path> checkpoints;
   for (int round = 1;; ++round) {
     s.run.measure_cycles = cycles;
-    files.clear();
-    RunOptions o = opt;
-    o.label = (opt.label.empty() ? "run" : opt.label) + " (round " + std::to_string(round) + ", " + std::to_string(cycles) + " cycles)";
-    out = run_once(s, entry, o, files);
-    machine_time += out.result.value("wall_time_s", 0.0);
+    const std::string key = checkpoint_key(s, entry.name);
     nlohmann::json detail;
-    // A numerical failure ends the rule; a warning status (suspect, unsettled) is reported and the
-    // intervals are still judged.
-    const bool failed = out.exit_code != 0;
-    const bool met = !failed && criteria_met(out.result, scene.run.until, detail);
+    bool failed = false, met = false;
+    if (finished.contains(key)) {  // a round that ended before the rule was killed (never the last)
+      const nlohmann::json& f = finished[key];
+      detail = f["criteria"], out.status = f["status"], failed = f["failed"], met = f["met"];
+      machine_time += f.value("wall_time_s", 0.0);
+    } else {
+      files.clear();
+      RunOptions o = opt;
+      o.label = (opt.label.empty() ? "run" : opt.label) + " (round " + std::to_string(round) + ", " + std::to_string(cycles) + " cycles)";
+      checkpoints.push_back(opt.out_dir / ("checkpoint-" + std::to_string(cycles) + ".state"));
+      out = run_once(s, entry, o, files, checkpoints.back(), warmed ? &*warmed : nullptr,
+                     entry.exact_restart && !warmed ? &warmed : nullptr);
+      machine_time += out.result.value("wall_time_s", 0.0);
+      // A numerical failure ends the rule; a warning status (suspect, unsettled) is reported and the
+      // intervals are still judged.
+      failed = out.exit_code != 0;
+      met = !failed && criteria_met(out.result, scene.run.until, detail);
+    }
     rounds.push_back({{"measure_cycles", cycles}, {"criteria", detail}, {"status", out.status}});
     if (failed) reason = "the round failed (status " + out.status + ")";
     else if (met) reason = "every interval met its limit";
     else if (cycles >= scene.run.until.max_cycles) reason = "max_cycles reached with an interval above its limit";
     if (!reason.empty()) break;
+    finished[key] = {{"criteria", detail}, {"status", out.status}, {"failed", failed}, {"met", met},
+                     {"wall_time_s", out.result.value("wall_time_s", 0.0)}};
+    SavedState note;
+    note.phase = "rounds";
+    note.run = {{"rounds", finished}};
+    write_saved_state(rounds_file, note);
     cycles = static_cast<int>(std::min<long long>(2LL * cycles, scene.run.until.max_cycles));
   }
   out.result["stopping"] = {{"reason", reason},
@@ -308,6 +492,9 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
                             {"rounds", rounds},
                             {"machine_time_s", machine_time}};
   write_run(opt, files, out.result);
+  std::error_code ec;
+  for (const auto& c : checkpoints) std::filesystem::remove(c, ec);
+  std::filesystem::remove(rounds_file, ec);
   return out;
 }
 

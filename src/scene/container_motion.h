@@ -4,6 +4,7 @@
 // so that the container velocity is continuous when shaking starts. Before start(), y_c = 0.
 
 #include "scene/scene.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -20,6 +21,8 @@ class ContainerMotion {
   double period() const { return period_; }
   double omega() const { return omega_; }
   double t_start() const { return t_start_; }
+  /// The clock (started, t_start); amplitude, frequency and ramp come from the scene.
+  void persist(StateArchive& a) { a("started", started_), a("t_start", t_start_); }
 
  private:
   double amplitude_ = 0, omega_ = 0, period_ = 0, ramp_ = 0, t_start_ = 0;

@@ -7,6 +7,7 @@
 namespace shaker {
 
 double ParticleSpec::d_mean() const {
+  if (nominal_d_mean > 0) return nominal_d_mean;
   if (list.empty()) return 0.5 * (d_min + d_max);
   double s = 0;
   for (const auto& p : list) s += p.d;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,11 @@ struct ParticleSpec {
   double density = 2500;            ///< kg/m^3
   Inertia inertia = Inertia::SolidSphere;
   std::vector<ParticleInit> list;   ///< explicit particles; when non-empty, count = list.size()
-  double d_mean() const;            ///< mean diameter (m): (d_min+d_max)/2, or the list's mean
+  std::string from_state;           ///< the state file the list came from ("" = none)
+  /// A bed from a state file keeps the mean diameter of the scene that made it (the skin, the
+  /// grids and every "/ d" of the observers are as they were), not its sample's mean.
+  double nominal_d_mean = 0;
+  double d_mean() const;            ///< mean diameter (m): (d_min+d_max)/2, or the list's mean (or nominal_d_mean)
 };
 
 /// The container: a floor at y = 0 and side walls through the floor's ends (x = 0 and x = width),
@@ -177,6 +182,8 @@ struct FrameSpec {
   bool lammps = false;   ///< a LAMMPS text dump (frames.lammpstrj)
 };
 
+struct SavedState;
+
 struct Scene {
   std::string description;
   ParticleSpec particles;
@@ -194,6 +201,9 @@ struct Scene {
   NativeSettings native;
   Box2DSettings box2d;
   bool allow_unstable = false;     ///< from the CLI (--allow-unstable), not from JSON
+  /// particles.from_state: the saved state (its particles are in particles.list; the backend's
+  /// section restores the rest when the dynamics match).
+  std::shared_ptr<const SavedState> restart;
 
   nlohmann::json source;           ///< the spec as written (after --set overrides)
   std::vector<std::string> leaves; ///< JSON pointers of every leaf in `source`

@@ -9,10 +9,12 @@
 #include "contact/contact_model.h"
 #include "scene/json_object.h"
 #include "scene/packing.h"
+#include "scene/saved_state.h"
 #include "scene/side_wall_frame.h"
 #include "scene/strict_json.h"
 #include "scene/time_step_limits.h"
 #include "util/spec_error.h"
+#include "util/state_archive.h"
 
 namespace shaker {
 
@@ -141,8 +143,27 @@ void parse_particles(JsonObject o, Scene& s) {
         throw SpecError(path + "/min", "must be <= max (" + std::to_string(p.d_max) + "), got " + std::to_string(p.d_min));
     }
   }
-  std::string which = o.one_of({"count", "bed_depth_over_d", "list"});
-  if (which.empty()) throw SpecError(o.path_of("count"), "give one of count, bed_depth_over_d or list");
+  std::string which = o.one_of({"count", "bed_depth_over_d", "list", "from_state"});
+  if (which.empty()) throw SpecError(o.path_of("count"), "give one of count, bed_depth_over_d, list or from_state");
+  const json* f = o.raw("from_state");
+  if (f) {
+    // A bed saved by an earlier run (docs/restart.md): its particles, and the backend's section for
+    // an exact continuation. Relative paths are from the working directory.
+    const std::string path = o.path_of("from_state");
+    if (!f->is_string() || f->get<std::string>().empty()) throw SpecError(path, "expected the path of a state file (a string)");
+    try {
+      s.restart = std::make_shared<const SavedState>(read_saved_state(f->get<std::string>()));
+    } catch (const StateError& e) {
+      throw SpecError(path, e.what());
+    } catch (const nlohmann::json::exception& e) {
+      throw SpecError(path, std::string("state file ") + f->get<std::string>() + " is damaged: " + e.what());
+    }
+    p.from_state = f->get<std::string>();
+    p.list = s.restart->particles;
+    p.nominal_d_mean = s.restart->d_mean;
+    if (p.list.empty()) throw SpecError(path, "the state file holds no particles");
+    p.count = static_cast<int>(p.list.size());
+  }
   auto count = o.integer("count", Range::closed(1, kMaxParticles));
   auto depth = o.number("bed_depth_over_d", Range::open_closed(0, 1e5));
   const json* list = o.raw("list");
@@ -542,15 +563,24 @@ Scene parse_scene(const json& spec) {
   if (!s.vibration.active() && s.run.duration <= 0 && !s.container.present)
     throw SpecError("/run/duration", "required for a scene without vibration (s, > 0)");
   if (s.container.present) {
+    // A saved soft-sphere bed presses into its walls a little: up to a tenth of a diameter is its
+    // contact, beyond that the state belongs to another container.
+    const bool saved = !s.particles.from_state.empty();
+    const double slack = saved ? 0.1 : 0.0;
     for (std::size_t i = 0; i < s.particles.list.size(); ++i) {
       const auto& p = s.particles.list[i];
-      std::string path = "/particles/list/" + std::to_string(i);
+      std::string path = saved ? "/particles/from_state" : "/particles/list/" + std::to_string(i);
+      const std::string which = saved ? "particle " + std::to_string(i) + " of the state file lies " : "particle ";
       const ContainerSpec& c = s.container;
-      if ((c.left && side_wall_frame(c, true).distance(p.x, p.y) < p.d / 2) ||
-          (c.right && side_wall_frame(c, false).distance(p.x, p.y) < p.d / 2))
-        throw SpecError(path + "/x", c.tilted() ? "particle outside the container (its distance from each side wall must be >= d/2)"
-                                                : "particle outside the container (x must be in [d/2, W - d/2])");
-      if (s.container.floor && p.y - p.d / 2 < 0) throw SpecError(path + "/y", "particle below the floor (y must be >= d/2)");
+      const double least = (0.5 - slack) * p.d;
+      if ((c.left && side_wall_frame(c, true).distance(p.x, p.y) < least) ||
+          (c.right && side_wall_frame(c, false).distance(p.x, p.y) < least))
+        throw SpecError(saved ? path : path + "/x",
+                        which + (c.tilted() ? "outside the container (its distance from each side wall must be >= d/2)"
+                                            : "outside the container (x must be in [d/2, W - d/2])") +
+                            (saved ? " (was it saved for another container?)" : ""));
+      if (s.container.floor && p.y < least)
+        throw SpecError(saved ? path : path + "/y", which + "below the floor (y must be >= d/2)");
     }
   }
   // A leaning wall changes how many lattice points a row holds: build the packing now, so that a
