@@ -122,6 +122,10 @@ int cli_main(int argc, char** argv) {
   report_cmd->add_option("dirs", report.dirs, "Run or sweep directories (searched for result.json)")->required();
   report_cmd->add_option("--out", report.out, "Report directory")->required();
 
+  MachineTimeArgs mt;
+  auto* mt_cmd = app.add_subcommand("machine-time", "What the finished runs cost, per experiment, and what the settle cache and shared warm-up save");
+  mt_cmd->add_option("dirs", mt.dirs, "Result directories (searched for result.json)")->required()->check(CLI::ExistingDirectory);
+
   auto* ref_cmd = app.add_subcommand("spec-reference", "Print the spec reference (docs/spec_reference.md), generated from the loader");
 
   try {
@@ -145,6 +149,7 @@ int cli_main(int argc, char** argv) {
       return command_bench(bench);
     }
     if (*report_cmd) return command_report(report);
+    if (*mt_cmd) return command_machine_time(mt);
     if (*precision_cmd) return command_precision(precision);
     if (*stability_cmd) return command_stability(stability);
   } catch (const SpecError& e) {

@@ -50,5 +50,9 @@ int command_run_suite(const RunArgs&);
 int command_report(const ReportArgs&);
 int command_validate(const ValidateArgs&);
 int command_bench(const BenchArgs&);
+struct MachineTimeArgs {
+  std::vector<std::string> dirs;
+};
+int command_machine_time(const MachineTimeArgs&);
 
 }  // namespace shaker

@@ -38,14 +38,14 @@ SavedState capture_state(const Backend& backend, const Scene& scene, const std::
   return s;
 }
 
-std::string settle_cache_key(const Scene& scene, const std::string& backend, double dt) {
+std::string settle_cache_key(const Scene& scene, const std::string& backend, double dt, bool with_build) {
   nlohmann::json spec = scene.source;
   for (const char* key : {"vibration", "observables", "frames", "description", "box2d"}) spec.erase(key);
   if (spec.contains("run") && spec["run"].is_object())
     for (const char* key : {"warmup_cycles", "measure_cycles", "until", "duration"}) spec["run"].erase(key);
   char dt_hex[40];
   std::snprintf(dt_hex, sizeof dt_hex, "%a", dt);
-  const nlohmann::json key = {{"spec", spec}, {"backend", backend}, {"dt", dt_hex}, {"build", git_describe()}};
+  const nlohmann::json key = {{"spec", spec}, {"backend", backend}, {"dt", dt_hex}, {"build", with_build ? git_describe() : ""}};
   return text_hash(key.dump());
 }
 

@@ -21,8 +21,9 @@ SavedState capture_state(const Backend& backend, const Scene& scene, const std::
 
 /// What settling depends on: the spec without what only acts once the container moves (vibration,
 /// warm-up and measured cycles, the stopping rule, observables, frames, description), with the
-/// backend and the time step it resolved. Two points with the same key settle to the same bits.
-std::string settle_cache_key(const Scene& scene, const std::string& backend, double dt);
+/// backend and the time step it resolved (and the build, unless `with_build` is false: records of
+/// several builds are grouped by bed). Two points with the same key settle to the same bits.
+std::string settle_cache_key(const Scene& scene, const std::string& backend, double dt, bool with_build = true);
 
 /// Ties a checkpoint to its run: the spec as given, the backend, the measured cycles of the round
 /// and the build (another build may round differently).

@@ -244,3 +244,31 @@ TEST(Restart, ARunKilledMidwayGoesOnFromItsLastCheckpointWhenStartedAgain) {
 
 }  // namespace
 }  // namespace shaker
+
+namespace shaker {
+namespace {
+
+TEST(SettleCache, TwoPointsOfOneBedRunAtOnceSettleItOnceAndGiveTheBitsOfSettlingEach) {
+  test::TempDir dir;
+  nlohmann::json spec = small_bed({"wall_shear"});
+  spec["sweep"] = {{"vibration.amplitude_over_d", {1.0, 1.2}}};
+  test::write_json(dir / "s.json", spec);
+  const std::string run = "run '" + (dir / "s.json").string() + "' --quiet --jobs 2 --out ";
+  ASSERT_EQ(test::run_shaker(run + "'" + (dir / "cached").string() + "'").exit_code, 0);
+  ASSERT_EQ(test::run_shaker(run + "'" + (dir / "alone").string() + "' --no-settle-cache").exit_code, 0);
+  int from_cache = 0, points = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "cached")) {
+    if (!std::filesystem::exists(e.path() / "result.json")) continue;
+    ++points;
+    const nlohmann::json a = test::read_json(e.path() / "result.json");
+    const nlohmann::json b = test::read_json(dir / "alone" / e.path().filename() / "result.json");
+    if (a.contains("restart") && a["restart"]["from"] == "settle cache") ++from_cache;
+    EXPECT_FALSE(b.contains("restart"));
+    expect_same_numbers(a, b);
+  }
+  EXPECT_EQ(points, 2);
+  EXPECT_EQ(from_cache, 1);  // the second waited for the first's bed instead of settling its own
+}
+
+}  // namespace
+}  // namespace shaker
