@@ -7,7 +7,7 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "backends/backend_table.h"
-#include "results/machine_time.h"
+#include "study/machine_time/machine_time.h"
 #include "run/progress.h"
 
 namespace shaker {

@@ -1,4 +1,4 @@
-#include "results/machine_time.h"
+#include "study/machine_time/machine_time.h"
 
 #include <algorithm>
 #include <fstream>

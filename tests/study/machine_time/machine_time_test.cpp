@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "backends/backend_table.h"
-#include "results/machine_time.h"
+#include "study/machine_time/machine_time.h"
 #include "run/run.h"
 #include "scene/scene_json.h"
 #include "support/test_support.h"
