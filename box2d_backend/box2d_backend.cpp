@@ -14,11 +14,13 @@
 #include "box2d_backend/contact_listener.h"
 #include "box2d_backend/container_body.h"
 #include "box2d_backend/failure_check.h"
+#include "box2d_backend/fixture_tag.h"
 #include "box2d_backend/field_usage.h"
 #include "box2d_backend/particle_bodies.h"
 #include "box2d_backend/wall_load_recorder.h"
 #include "scene/container_motion.h"
 #include "scene/packing.h"
+#include "scene/side_wall_frame.h"
 
 namespace shaker {
 
@@ -72,7 +74,9 @@ class Box2DBackend final : public Backend {
         threads_requested_(threads),
         ignored_(ignored_fields_json(s)),
         max_overlap_(s.box2d.max_overlap_fraction),
-        overlap_interval_(s.box2d.overlap_check_interval) {
+        overlap_interval_(s.box2d.overlap_check_interval),
+        left_frame_(side_wall_frame(s.container, Wall::Left)),
+        right_frame_(side_wall_frame(s.container, Wall::Right)) {
     update_listener();
   }
 
@@ -107,6 +111,13 @@ class Box2DBackend final : public Backend {
       out.d[i] = particles_.d[i];
       out.m[i] = particles_.m[i];
     }
+    out.wall_tangential.assign(report_wt_ ? particles_.size() : 0, 0.0);
+    if (report_wt_ && container_.present()) add_wall_tangential(out.wall_tangential);
+  }
+
+  bool report_wall_tangential(bool on) override {
+    report_wt_ = on;
+    return true;
   }
 
   ContainerState container() const override { return {container_.y(), container_.vy()}; }
@@ -197,6 +208,34 @@ class Box2DBackend final : public Backend {
   }
 
  private:
+  /// Each disc's side-wall force along the wall (N, up positive), from the impulses the last step's
+  /// solver left in the contact manifolds (Box2D keeps them for warm starting).
+  void add_wall_tangential(std::vector<double>& out) const {
+    const UnitScale& u = plan_.units;
+    for (const b2ContactEdge* e = container_.body()->GetContactList(); e; e = e->next) {
+      b2Contact& c = *e->contact;
+      if (!c.IsTouching() || !c.IsEnabled()) continue;
+      const auto wa = wall_of(*c.GetFixtureA()), wb = wall_of(*c.GetFixtureB());
+      const std::optional<Wall> wall = wa ? wa : wb;
+      if (!wall || *wall == Wall::Floor) continue;
+      const b2Fixture* particle = wa ? c.GetFixtureB() : c.GetFixtureA();
+      const auto i = static_cast<std::size_t>(const_cast<b2Body*>(particle->GetBody())->GetUserData().pointer);
+      if (i >= out.size()) continue;
+      b2WorldManifold wm;
+      c.GetWorldManifold(&wm);
+      const b2Manifold* m = c.GetManifold();
+      double jx = 0, jy = 0;
+      for (int k = 0; k < m->pointCount; ++k) {
+        const double jn = m->points[k].normalImpulse, jt = m->points[k].tangentImpulse;
+        jx += jn * wm.normal.x + jt * wm.normal.y;   // tangent b2Cross(n, 1) = (n_y, -n_x)
+        jy += jn * wm.normal.y - jt * wm.normal.x;
+      }
+      const double sign = wa ? 1.0 : -1.0;  // the normal points from A to B: the impulse on B
+      const SideWallFrame& f = *wall == Wall::Left ? left_frame_ : right_frame_;
+      out[i] += u.force_si(sign * (jx * f.tx + jy * f.ty), static_cast<double>(plan_.h));
+    }
+  }
+
   json box2d_key() const {
     return json{{"particles", particles_.size()}, {"plan", plan_.to_json().dump()}};
   }
@@ -277,6 +316,8 @@ class Box2DBackend final : public Backend {
   json ignored_;
   double max_overlap_;       // box2d.max_overlap_fraction
   long overlap_interval_;    // box2d.overlap_check_interval
+  bool report_wt_ = false;   // read_state fills wall_tangential
+  SideWallFrame left_frame_, right_frame_;
 };
 
 }  // namespace

@@ -306,6 +306,7 @@ long wall_forces(ParticleView p, const PairLaw& floor_law, const PairLaw& side_l
         const double cfx = fn * nx - ft * ny, cfy = fn * ny + ft * nx;
         p.fx[i] += cfx, p.fy[i] += cfy;
         if constexpr (kTorque) p.tq[i] -= p.r[i] * ft;
+        if (!wc.ft[wall].empty()) wc.ft[wall][i] = ft;  // for frames only
         if constexpr (Record) loads.add(wall, cfx, cfy, !(wc.touching[i] & (1u << wall)));
       }
     }

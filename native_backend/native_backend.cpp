@@ -83,6 +83,14 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   compute_forces();  // forces at t = 0 for the first half kick
 }
 
+bool NativeBackend::report_wall_tangential(bool on) {
+  // From the next force pass on; a restored state brings its own.
+  for (auto& v : wc_.ft)
+    if (!on) v.clear();
+    else if (v.size() != p_.size()) v.assign(p_.size(), 0.0);
+  return true;
+}
+
 double NativeBackend::initial_elastic_energy() const {
   // A scene may start with overlaps (an explicit list, a prestressed chain): their spring energy
   // is set free as kinetic energy, which the energy guard must not take for a blow-up. The normal
@@ -114,10 +122,16 @@ void NativeBackend::read_state(ParticleState& out) const {
   const std::size_t n = p_.size();
   const double h = 0.5 * plan_.dt;
   for (auto* v : {&out.x, &out.y, &out.vx, &out.vy, &out.omega, &out.m, &out.d}) v->resize(n);
+  out.wall_tangential.assign(wc_.ft[1].empty() ? 0 : n, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(id_[k]);
     out.x[i] = p_.x[k], out.y[i] = p_.y[k], out.vx[i] = p_.vx[k], out.vy[i] = p_.vy[k];
     out.omega[i] = p_.w[k], out.m[i] = p_.m[k], out.d[i] = 2 * p_.r[k];
+    if (!wc_.ft[1].empty()) {
+      // Along each side wall's upward tangent: t = (-n_y, n_x) points up the left wall, down the right.
+      const std::uint8_t w = wc_.touching[k];
+      out.wall_tangential[i] = ((w & 2) ? wc_.ft[1][k] : 0.0) - ((w & 4) ? wc_.ft[2][k] : 0.0);
+    }
     if (kick_pending_) {  // the deferred half kick, the same expression as kick()
       out.vx[i] += h * p_.fx[k] * p_.inv_m[k];
       out.vy[i] += h * p_.fy[k] * p_.inv_m[k];

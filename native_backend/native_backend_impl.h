@@ -44,6 +44,7 @@ class NativeBackend final : public Backend {
   nlohmann::json active() const override;
   long contact_count() const override { return contacts_; }
   long neighbour_rebuilds() const override { return nl_.rebuilds(); }
+  bool report_wall_tangential(bool on) override;
   nlohmann::json save_state() const override;
   RestoreOutcome restore_state(const nlohmann::json& saved) override;
 

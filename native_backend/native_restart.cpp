@@ -57,6 +57,7 @@ void NativeBackend::persist(StateArchive& a) {
   a("fx", p_.fx), a("fy", p_.fy), a("tq", p_.tq);
   a("wall_xi_floor", wc_.xi[0]), a("wall_xi_left", wc_.xi[1]), a("wall_xi_right", wc_.xi[2]);
   a("wall_touching", wc_.touching);
+  a("wall_ft_floor", wc_.ft[0]), a("wall_ft_left", wc_.ft[1]), a("wall_ft_right", wc_.ft[2]);
   a.nest("neighbour_list", [&](StateArchive& s) { nl_.persist(s); });
   a.nest("wall_candidates", [&](StateArchive& s) { wall_candidates_.persist(s); });
   a.nest("container_clock", [&](StateArchive& s) { motion_.persist(s); });

@@ -85,6 +85,8 @@ void NativeBackend::sort_spatially() {
   std::vector<double> scratch;
   for (auto* v : p_.all()) apply_order(*v, order, scratch);
   for (auto& v : wc_.xi) apply_order(v, order, scratch);
+  for (auto& v : wc_.ft)
+    if (!v.empty()) apply_order(v, order, scratch);
   std::vector<std::uint8_t> scratch8;
   apply_order(wc_.touching, order, scratch8);
   std::vector<std::int32_t> scratch32;

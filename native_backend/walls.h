@@ -32,6 +32,9 @@ struct WallGeometry {
 struct WallContacts {
   std::vector<double> xi[3];
   std::vector<std::uint8_t> touching;
+  /// The tangential force of each wall's contact in the last force pass (N, along t = (-n_y, n_x)),
+  /// kept only while frames ask for it (empty otherwise); valid where `touching` has the wall's bit.
+  std::vector<double> ft[3];
 };
 
 /// Wall loads summed as the contacts come (one thread: in candidate order).

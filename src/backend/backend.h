@@ -67,6 +67,9 @@ class Backend {
   virtual void read_state(ParticleState& out) const = 0;
   virtual ContainerState container() const = 0;
   virtual void record_wall_loads(bool on) = 0;
+  /// From now on read_state() fills ParticleState::wall_tangential (frames ask for it). False when
+  /// the backend cannot tell.
+  virtual bool report_wall_tangential(bool /*on*/) { return false; }
   /// Loads of the last step; all zero unless record_wall_loads(true).
   virtual const WallLoads& wall_loads() const = 0;
 

@@ -12,6 +12,9 @@ struct ParticleState {
   std::vector<double> omega;      ///< angular velocity (rad/s), counter-clockwise positive
   std::vector<double> d;          ///< diameter (m)
   std::vector<double> m;          ///< mass (kg)
+  /// Tangential force of the side walls on the disc, along the wall, positive up the wall (N): the
+  /// force of Fig. 4 per disc. Filled only while Backend::report_wall_tangential(true); else empty.
+  std::vector<double> wall_tangential;
   void resize(std::size_t n) {
     x.resize(n), y.resize(n), vx.resize(n), vy.resize(n), omega.resize(n), d.resize(n), m.resize(n);
   }

@@ -62,6 +62,8 @@ class Observer {
   virtual ~Observer() = default;
   virtual std::string name() const = 0;
   virtual bool needs_wall_loads() const { return false; }
+  /// Frames carry each disc's tangential side-wall force (ParticleState::wall_tangential).
+  virtual bool needs_wall_tangential() const { return false; }
   /// Frames wanted per cycle, at evenly spaced phases starting at phase 0 (0 = none). A frame at
   /// the start of measured cycle c has cycle = c, step_in_cycle = 0; one extra frame is delivered
   /// at the end of the last cycle (cycle = measure_cycles, step_in_cycle = 0).

@@ -127,6 +127,9 @@ void ParticleFrames::write_frame(const Frame& f) {
     vel[3 * i] = s.vx[i], vel[3 * i + 1] = s.vy[i], vel[3 * i + 2] = 0;
   }
   contacts_of(s, scene, f.container.y, contacts, walls);
+  wall_force_known_ = s.wall_tangential.size() == n;
+  // The backend's own tangential side-wall force; zero where it cannot tell (noted in the record).
+  const std::vector<double> wall_force = s.wall_tangential.size() == n ? s.wall_tangential : std::vector<double>(n, 0.0);
   const long k = frames_++;
   const long step = f.cycle * spc_ + f.step_in_cycle;
   if (spec_.vtp) {
@@ -137,7 +140,8 @@ void ParticleFrames::write_frame(const Frame& f) {
                                                {"velocity", 3, vel, {}},
                                                {"spin", 1, s.omega, {}},
                                                {"contacts", 1, {}, contacts},
-                                               {"walls_touched", 1, {}, walls}}));
+                                               {"walls_touched", 1, {}, walls},
+                                               {"wall_tangential_force", 1, wall_force, {}}}));
     particles_.emplace_back(f.t, pf);
     const ContainerSpec& c = scene.container;
     if (c.present) {
@@ -184,7 +188,9 @@ nlohmann::json ParticleFrames::finish() {
           {"per_cycle", per_cycle_},
           {"cycles", {spec_.first_cycle, last_cycle_}},
           {"files", files},
-          {"fields", {"id", "radius", "velocity", "spin", "contacts", "walls_touched (1 floor, 2 left, 4 right)"}}};
+          {"fields", {"id", "radius", "velocity", "spin", "contacts", "walls_touched (1 floor, 2 left, 4 right)",
+                      "wall_tangential_force (N, along the side wall, up positive)"}},
+          {"wall_tangential_force_from_backend", wall_force_known_}};
 }
 
 }  // namespace shaker

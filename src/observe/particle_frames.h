@@ -17,6 +17,7 @@ class ParticleFrames : public Observer {
  public:
   std::string name() const override { return "frames"; }
   int frames_per_cycle() const override { return per_cycle_; }
+  bool needs_wall_tangential() const override { return true; }
   void begin(const RunContext& ctx) override;
   void on_frame(const Frame& f) override;
   nlohmann::json finish() override;
@@ -33,6 +34,7 @@ class ParticleFrames : public Observer {
   std::filesystem::path dir_;
   std::vector<std::pair<double, std::string>> particles_, container_;
   long frames_ = 0;
+  bool wall_force_known_ = false;
   std::string dump_tmp_;
 };
 

@@ -19,6 +19,8 @@ MeasureLoop::MeasureLoop(Backend& backend, std::vector<std::unique_ptr<Observer>
     schedules_.push_back(v);
   }
   backend_.record_wall_loads(loads_);
+  if (std::any_of(observers.begin(), observers.end(), [](auto& o) { return o->needs_wall_tangential(); }))
+    backend_.report_wall_tangential(true);
 }
 
 void MeasureLoop::deliver_frames(long cycle, long step_in_cycle, bool final_frame) {

@@ -90,6 +90,9 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
   std::filesystem::remove(opt.out_dir / "result.json");
 
   auto observers = make_observers(scene);
+  // From the first step, so that the first measured frame has the forces of the step before it.
+  if (std::any_of(observers.begin(), observers.end(), [](auto& o) { return o->needs_wall_tangential(); }))
+    backend->report_wall_tangential(true);
   const double dt = backend->dt();
   const bool vibrated = scene.vibration.active();
   const double period = vibrated ? 1.0 / scene.vibration.frequency : 0;
