@@ -185,7 +185,9 @@ class Box2DBackend final : public Backend {
     a("x", x), a("y", y), a("angle", angle), a("vx", vx), a("vy", vy), a("w", w), a("container", c);
     a("steps", steps_);
     a.nest("container_clock", [&](StateArchive& s) { motion_.persist(s); });
-    if (x.size() != particles_.size()) throw StateError("Box2D backend state: wrong particle count");
+    for (const auto* v : {&x, &y, &angle, &vx, &vy, &w})
+      if (v->size() != particles_.size()) throw StateError("Box2D backend state: a body array of the wrong length");
+    if (!c.empty() && c.size() != 4) throw StateError("Box2D backend state: the container's state has the wrong length");
     for (std::size_t i = 0; i < particles_.size(); ++i) {
       b2Body* b = particles_.body[i];
       b->SetTransform(b2Vec2(x[i], y[i]), angle[i]);

@@ -52,6 +52,7 @@ class NativeBackend final : public Backend {
   // Restart (native_restart.cpp).
   nlohmann::json dynamics_key() const;  ///< what a saved state must share with this backend to be exact
   void persist(StateArchive& a);        ///< the members a step carries to the next
+  void check_restored(std::size_t n) const;  ///< throws StateError for a restored state a step could not use
   // Stages of a step (step_stages.cpp).
   /// Kick (half step) and drift of particles [i0, i1), with the rebuild test; see first_half's comment.
   bool first_half(std::size_t i0, std::size_t i1, bool pending);

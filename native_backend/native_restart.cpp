@@ -63,6 +63,27 @@ void NativeBackend::persist(StateArchive& a) {
   a.nest("container_clock", [&](StateArchive& s) { motion_.persist(s); });
 }
 
+void NativeBackend::check_restored(std::size_t n) const {
+  // A damaged file whose key still matches must not index past an array: every size and index is
+  // checked before a step reads them.
+  const auto fail = [](const std::string& what) { throw StateError("native backend state: " + what); };
+  for (const auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.w, &p_.fx, &p_.fy, &p_.tq})
+    if (v->size() != n) fail("a particle array of " + std::to_string(v->size()) + " entries, the scene has " + std::to_string(n));
+  if (id_.size() != n) fail("the slot order has the wrong length");
+  std::vector<char> seen(n, 0);
+  for (std::int32_t i : id_) {
+    if (i < 0 || static_cast<std::size_t>(i) >= n || seen[static_cast<std::size_t>(i)]) fail("the slot order is not a permutation");
+    seen[static_cast<std::size_t>(i)] = 1;
+  }
+  for (const auto& v : wc_.xi)
+    if (v.size() != (kernels_.keeps_history() ? n : 0)) fail("a wall spring array has the wrong length");
+  for (const auto& v : wc_.ft)
+    if (!v.empty() && v.size() != n) fail("a wall force array has the wrong length");
+  if (wc_.touching.size() != n) fail("the wall contact flags have the wrong length");
+  if (!nl_.consistent(n)) fail("the neighbour list is inconsistent (sizes or partner indices)");
+  if (!wall_candidates_.consistent(n)) fail("the wall candidates are out of range");
+}
+
 nlohmann::json NativeBackend::save_state() const {
   if (ahead_) throw std::logic_error("native backend: save_state() called from advance()'s after_step");
   StateArchive a;
@@ -95,11 +116,9 @@ RestoreOutcome NativeBackend::restore_state(const nlohmann::json& saved) {
   }
   StateArchive a(saved, "native backend state");
   persist(a);
-  if (id_.size() != n || p_.x.size() != n)
-    throw StateError("native backend state: " + std::to_string(p_.x.size()) + " particles, the scene has " + std::to_string(n));
+  check_restored(n);
   for (std::size_t k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(id_[k]);
-    if (i >= n) throw StateError("native backend state: slot " + std::to_string(k) + " names particle " + std::to_string(i));
     p_.r[k] = r[i], p_.m[k] = m[i], p_.inv_m[k] = inv_m[i], p_.inv_I[k] = inv_I[i];
   }
   g_.y_floor = motion_.y(t_), g_.v_wall = motion_.v(t_), g_.top = g_.y_floor + scene_.container.wall_height;  // as prepare_forces left them

@@ -48,6 +48,18 @@ class NeighbourList {
   std::size_t bytes() const;
   /// The list, its reference positions, spring history and rebuild count: what the next step needs
   /// (the cell grid is scratch, made again at each build).
+  /// Sizes and partner indices fit n particles (a restored list).
+  bool consistent(std::size_t n) const {
+    if (start_.size() != n + 1 || start_[0] != 0 || x_ref_.size() != n || y_ref_.size() != n) return false;
+    const std::size_t m = j_.size();
+    if (i_.size() != m || rs2_.size() != m || (keep_history_ ? xi_.size() != m : !xi_.empty())) return false;
+    for (std::size_t r = 0; r < n; ++r)
+      if (start_[r + 1] < start_[r]) return false;
+    if (static_cast<std::size_t>(start_[n]) != m) return false;
+    for (std::size_t k = 0; k < m; ++k)
+      if (j_[k] < 0 || static_cast<std::size_t>(j_[k]) >= n || i_[k] < 0 || static_cast<std::size_t>(i_[k]) >= n) return false;
+    return true;
+  }
   void persist(StateArchive& a) {
     a("start", start_), a("j", j_), a("i", i_), a("xi", xi_), a("rs2", rs2_);
     a("x_ref", x_ref_), a("y_ref", y_ref_), a("rebuilds", rebuilds_);

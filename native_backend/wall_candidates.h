@@ -28,6 +28,13 @@ class WallCandidates {
   /// Renames the particles after the arrays were re-sorted (where[old] = new); the index stays
   /// ascending.
   void renumber(const std::vector<std::int32_t>& where);
+  bool consistent(std::size_t n) const {
+    if (listed_.size() != n && !listed_.empty()) return false;
+    for (const auto* v : {&index_, &previous_})
+      for (std::int32_t i : *v)
+        if (i < 0 || static_cast<std::size_t>(i) >= n) return false;
+    return true;
+  }
   void persist(StateArchive& a) {
     a("index", index_), a("previous", previous_), a("listed", listed_);
     a("y_floor_ref", y_floor_ref_), a("list_build", list_build_);

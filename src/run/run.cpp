@@ -92,7 +92,7 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
   auto observers = make_observers(scene);
   // From the first step, so that the first measured frame has the forces of the step before it.
   if (std::any_of(observers.begin(), observers.end(), [](auto& o) { return o->needs_wall_tangential(); }))
-    backend->report_wall_tangential(true);
+    backend->report_wall_tangential(true);  // (again on a backend made afresh after a damaged state)
   const double dt = backend->dt();
   const bool vibrated = scene.vibration.active();
   const double period = vibrated ? 1.0 / scene.vibration.frequency : 0;
@@ -125,11 +125,24 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
   bool shaking = false;  // the container's clock has started
   nlohmann::json observer_states;
   const std::string key = checkpoint_key(scene, entry.name);
+  const bool wall_tangential = std::any_of(observers.begin(), observers.end(), [](auto& o) { return o->needs_wall_tangential(); });
+  bool dropped = false;  // a checkpoint or cache entry that could not be restored
   auto restore = [&](const SavedState& s, const std::string& from) {
-    const RestoreOutcome r = s.backend == backend->name()
-                                 ? backend->restore_state(s.backend_state)
-                                 : RestoreOutcome{false, "saved by the " + s.backend + " backend: the " + backend->name() +
-                                                             " backend starts from its particles alone"};
+    RestoreOutcome r;
+    try {
+      r = s.backend == backend->name() ? backend->restore_state(s.backend_state)
+                                       : RestoreOutcome{false, "saved by the " + s.backend + " backend: the " + backend->name() +
+                                                                   " backend starts from its particles alone"};
+    } catch (const StateError& e) {
+      // A damaged state: a bed from the spec is the user's error; a damaged checkpoint or cache
+      // entry is dropped and the run starts afresh on a new backend.
+      if (from.rfind("state file", 0) == 0) throw SpecError("/particles/from_state", e.what());
+      backend = entry.create(scene, opt.threads);
+      if (wall_tangential) backend->report_wall_tangential(true);
+      restart_info = {{"from", nullptr}, {"dropped", from}, {"note", e.what()}};
+      dropped = true;
+      return RestoreOutcome{false, e.what()};
+    }
     restart_info = {{"from", from}, {"phase", s.phase}, {"exact", r.exact}};
     if (!r.note.empty()) restart_info["note"] = r.note;
     return r;
@@ -145,6 +158,9 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
   std::optional<SettleCacheEntry> cache;
   if (resume) {
     restore(*resume, "checkpoint");
+    if (dropped) resume.reset();
+  }
+  if (resume) {
     stage = stage_of(resume->phase);
     settle_info = resume->settle, settled_height = resume->settled_height;
     warm_done = resume->run.value("warm_done", 0L), cycles_done = resume->run.value("cycles_done", 0L);
@@ -177,7 +193,7 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
         settle_info = s->settle, settled_height = s->settled_height;
         restart_info["settle_wall_time_s"] = s->run.value("settle_wall_s", 0.0);
         if (!settle_info.value("settled", true)) status = "unsettled";
-      } else {
+      } else if (!dropped) {
         restart_info = nullptr;  // the cache's key and the backend's disagree: settle here (no cache entry is trusted)
       }
     }

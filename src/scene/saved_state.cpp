@@ -11,6 +11,8 @@ namespace shaker {
 namespace {
 
 constexpr const char* kFormat = "shaker-state";
+/// About 4 kB a particle at most (arrays, list, springs): 16 GiB is a bed of millions.
+constexpr std::uintmax_t kMaxStateBytes = std::uintmax_t{16} << 30;
 
 /// The particles as six arrays (exact bytes), spawn order.
 void persist_particles(StateArchive& a, std::vector<ParticleInit>& p) {
@@ -52,6 +54,11 @@ SavedState read_saved_state(const std::filesystem::path& file) {
   const std::string where = "state file " + file.string();
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) throw StateError(where + ": is a directory");
+  // A device or a pipe could be read forever (/dev/zero) or block (/dev/stdin).
+  if (std::filesystem::exists(file, ec) && !std::filesystem::is_regular_file(file, ec))
+    throw StateError(where + ": not a regular file");
+  if (std::filesystem::exists(file, ec) && std::filesystem::file_size(file, ec) > kMaxStateBytes)
+    throw StateError(where + ": larger than " + std::to_string(kMaxStateBytes >> 30) + " GiB, the most a state file may be");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw StateError(where + ": cannot be read (no such file?)");
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

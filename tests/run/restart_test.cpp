@@ -190,7 +190,8 @@ TEST(Restart, ABrokenStateFileIsRefusedNamingTheField) {
   for (const auto& [file, words] : std::vector<std::pair<std::string, std::string>>{
            {(dir / "a_directory").string(), "is a directory"},
            {(dir / "missing.state").string(), "cannot be read"},
-           {(dir / "garbage.state").string(), "not a shaker state file"}}) {
+           {(dir / "garbage.state").string(), "not a shaker state file"},
+           {"/dev/zero", "not a regular file"}}) {
     spec["particles"] = {{"from_state", file}};
     auto e = test::spec_error_of([&] { parse_scene(spec); });
     ASSERT_TRUE(e) << file;
@@ -268,6 +269,47 @@ TEST(SettleCache, TwoPointsOfOneBedRunAtOnceSettleItOnceAndGiveTheBitsOfSettling
   }
   EXPECT_EQ(points, 2);
   EXPECT_EQ(from_cache, 1);  // the second waited for the first's bed instead of settling its own
+}
+
+}  // namespace
+}  // namespace shaker
+
+namespace shaker {
+namespace {
+
+/// The state file with its neighbour list's partners cut short, its key intact.
+void damage_list(const std::filesystem::path& file) {
+  SavedState s = read_saved_state(file);
+  nlohmann::json& j = s.backend_state["neighbour_list"]["j"];
+  std::vector<std::uint8_t> bytes = j.get_binary();
+  bytes.resize(bytes.size() / 2 / 4 * 4);
+  j = nlohmann::json::binary(bytes, 4);
+  write_saved_state(file, s);
+}
+
+TEST(Restart, ADamagedBedIsRefusedNamingTheFieldAndADamagedCheckpointIsDropped) {
+  test::TempDir dir;
+  nlohmann::json spec = small_bed({"wall_shear"});
+  RunOptions save;
+  save.save_settled = true;
+  const RunOutcome whole = run(spec, dir / "whole", save);
+  damage_list(dir / "whole" / "settled.state");
+  nlohmann::json again = spec;
+  again["particles"] = {{"from_state", (dir / "whole" / "settled.state").string()}, {"density", 2500}};
+  auto e = test::spec_error_of([&] { run(again, dir / "again"); });
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->path(), "/particles/from_state");
+  EXPECT_NE(std::string(e->what()).find("neighbour list"), std::string::npos) << e->what();
+
+  RunOptions opt;
+  opt.checkpoint_every = 2;
+  opt.interrupt_after_checkpoints = 4;
+  EXPECT_THROW(run(spec, dir / "stopped", opt), RunInterrupted);
+  damage_list(dir / "stopped" / "checkpoint.state");
+  opt.interrupt_after_checkpoints = 0;
+  const RunOutcome continued = run(spec, dir / "stopped", opt);
+  EXPECT_EQ(continued.result["restart"]["dropped"], "checkpoint");
+  expect_same_numbers(whole.result, continued.result);  // started afresh
 }
 
 }  // namespace
