@@ -46,3 +46,11 @@ add_test(NAME QuickTier.EveryExperimentRunsAndReports
          WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(QuickTier.EveryExperimentRunsAndReports PROPERTIES
                      LABELS slow TIMEOUT 1200 REQUIRED_FILES $<TARGET_FILE:shaker>)
+
+# The reliability check (scripts/reliability_check.sh): every attack on the binary (bad specs,
+# --set, sweep ids, --out, a full disk, a read-only directory, signals, resume, concurrent shards,
+# determinism) ends as it must, with nothing partial left.
+add_test(NAME ReliabilityCheck.EveryAttackEndsCleanly
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/reliability_check.sh $<TARGET_FILE:shaker>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(ReliabilityCheck.EveryAttackEndsCleanly PROPERTIES LABELS unit TIMEOUT 600 REQUIRED_FILES $<TARGET_FILE:shaker>)
