@@ -1,5 +1,7 @@
 #include "box2d_backend/box2d_backend.h"
 
+#include "box2d_backend/bare_world.h"
+
 #include "util/state_archive.h"
 
 #include <cmath>
@@ -44,19 +46,6 @@ json wall_load_definition() {
           {"onsets", "BeginContact calls for particle-wall contacts during the step"}};
 }
 
-std::unique_ptr<b2World> make_world(const Box2DPlan& plan) {
-  auto world = std::make_unique<b2World>(b2Vec2(0.0f, static_cast<float>(-plan.units.acceleration(plan.gravity))));
-  // Sleeping off: the tolerances are velocity constants in Box2D units (0.01 mm/s here) and the
-  // moving kinematic container re-wakes every island anyway (shared notes, section 3).
-  world->SetAllowSleeping(false);
-  world->SetWarmStarting(true);
-  // CCD on (Box2D's default): disc-container TOI is cheap (notes: 1 event in 72000 steps at Gamma 1.61)
-  // and bounds the penetration of fast particle-wall impacts.
-  world->SetContinuousPhysics(true);
-  world->SetSubStepping(false);
-  return world;
-}
-
 std::string overlap_rule(double max_fraction, long interval) {
   return "deepest contact penetration (manifold separation) / smaller disc diameter > " + std::to_string(max_fraction) +
          ", every " + std::to_string(interval) + " steps";
@@ -68,7 +57,7 @@ class Box2DBackend final : public Backend {
       : plan_(plan_box2d(s)),
         motion_(s.vibration),
         check_(s),
-        world_(make_world(plan_)),
+        world_(make_box2d_world(plan_)),
         container_(*world_, s, plan_),  // the container is created first, then the particles
         particles_(create_particle_bodies(*world_, s, initial_particles(s), plan_)),
         threads_requested_(threads),

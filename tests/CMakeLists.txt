@@ -31,6 +31,12 @@ if(benchmark_FOUND)
   target_link_libraries(shaker_kernel_bench PRIVATE shaker_app benchmark::benchmark)
   target_compile_definitions(shaker_kernel_bench PRIVATE
     SHAKER_EXE="$<TARGET_FILE:shaker>" SHAKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # The Box2D adapter against the bare world it steps (tests/bench/box2d_adapter_bench.cpp).
+  add_executable(shaker_box2d_bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/box2d_adapter_bench.cpp ${SUPPORT})
+  target_include_directories(shaker_box2d_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(shaker_box2d_bench PRIVATE shaker_app benchmark::benchmark)
+  target_compile_definitions(shaker_box2d_bench PRIVATE
+    SHAKER_EXE="$<TARGET_FILE:shaker>" SHAKER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 else()
   message(STATUS "Google Benchmark not found: shaker_kernel_bench is not built (apt-get install libbenchmark-dev)")
 endif()

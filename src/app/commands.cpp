@@ -117,7 +117,20 @@ int command_run(const RunArgs& a) {
   if (!sweep) jobs = 1;
   jobs = std::min<int>(jobs, static_cast<int>(points.size()));
   SweepProgress sweep_progress(sweep ? points.size() : 0, a.quiet);
-  run_jobs(points.size(), jobs, [&](std::size_t i) {
+  // The costliest points first (Box2D before native, larger beds and longer runs first), so that
+  // with several jobs the last point to finish is a short one: the sweep's wall time shrinks and
+  // no number changes (every point is independent).
+  std::vector<std::size_t> order(points.size());
+  std::vector<double> cost(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Scene& s = scenes[i];
+    const double cycles = s.vibration.active() ? s.run.warmup_cycles + (s.run.until.active() ? s.run.until.max_cycles : s.run.measure_cycles) : 1;
+    cost[i] = find_backend(s.backend, "/backend").reference_ns_per_particle_step * s.particles.count * cycles;
+    order[i] = i;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return cost[x] > cost[y]; });
+  run_jobs(points.size(), jobs, [&](std::size_t k) {
+    const std::size_t i = order[k];
     const SweepPoint& p = points[i];
     RunOptions opt;
     opt.threads = a.threads;
