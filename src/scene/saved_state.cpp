@@ -1,7 +1,6 @@
 #include "scene/saved_state.h"
 
 #include <fstream>
-#include <iterator>
 
 #include "util/atomic_write.h"
 #include "util/state_archive.h"
@@ -61,7 +60,11 @@ SavedState read_saved_state(const std::filesystem::path& file) {
     throw StateError(where + ": larger than " + std::to_string(kMaxStateBytes >> 30) + " GiB, the most a state file may be");
   std::ifstream in(file, std::ios::binary);
   if (!in) throw StateError(where + ": cannot be read (no such file?)");
-  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // The size the file system states, no more: a file that never ends (/proc/kmsg) reads as empty.
+  std::vector<std::uint8_t> bytes(static_cast<std::size_t>(std::filesystem::file_size(file, ec)));
+  if (ec) throw StateError(where + ": cannot be read: " + ec.message());
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
   nlohmann::json j = nlohmann::json::from_cbor(bytes, true, false, nlohmann::json::cbor_tag_handler_t::store);
   if (j.is_discarded() || !j.is_object() || j.value("format", "") != kFormat)
     throw StateError(where + ": not a shaker state file");
