@@ -126,6 +126,11 @@ int cli_main(int argc, char** argv) {
   auto* mt_cmd = app.add_subcommand("machine-time", "What the finished runs cost, per experiment, and what the settle cache and shared warm-up save");
   mt_cmd->add_option("dirs", mt.dirs, "Result directories (searched for result.json)")->required()->check(CLI::ExistingDirectory);
 
+  StateArgs st;
+  auto* st_cmd = app.add_subcommand("state", "What a state file holds (a saved bed or a checkpoint: docs/restart.md)");
+  st_cmd->add_option("file", st.file, "State file (settled.state, final.state, checkpoint.state)")->required();
+  st_cmd->add_flag("--json", st.json, "Everything as JSON");
+
   auto* ref_cmd = app.add_subcommand("spec-reference", "Print the spec reference (docs/spec_reference.md), generated from the loader");
 
   try {
@@ -150,6 +155,7 @@ int cli_main(int argc, char** argv) {
     }
     if (*report_cmd) return command_report(report);
     if (*mt_cmd) return command_machine_time(mt);
+    if (*st_cmd) return command_state(st);
     if (*precision_cmd) return command_precision(precision);
     if (*stability_cmd) return command_stability(stability);
   } catch (const SpecError& e) {

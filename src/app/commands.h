@@ -54,5 +54,10 @@ struct MachineTimeArgs {
   std::vector<std::string> dirs;
 };
 int command_machine_time(const MachineTimeArgs&);
+struct StateArgs {
+  std::string file;
+  bool json = false;
+};
+int command_state(const StateArgs&);
 
 }  // namespace shaker

@@ -80,7 +80,14 @@ void ParticleFrames::begin(const RunContext& ctx) {
   if (spec_.lammps) std::ofstream(dump_tmp_, std::ios::trunc);
 }
 
+ParticleFrames::~ParticleFrames() {
+  if (finished_ || checkpointed_ || dump_tmp_.empty()) return;
+  std::error_code ec;
+  std::filesystem::remove(dump_tmp_, ec);
+}
+
 void ParticleFrames::persist(StateArchive& a) {
+  checkpointed_ = true;  // the dump belongs to a checkpoint now: a continued run appends to it
   std::vector<double> tp, tc;
   for (const auto& [t, name] : particles_) tp.push_back(t);
   for (const auto& [t, name] : container_) tc.push_back(t);
@@ -170,6 +177,7 @@ void ParticleFrames::write_frame(const Frame& f) {
 }
 
 nlohmann::json ParticleFrames::finish() {
+  finished_ = true;
   nlohmann::json files = nlohmann::json::array();
   if (spec_.vtp && !particles_.empty()) {
     write_file_atomic(dir_ / "particles.pvd", pvd_collection(particles_));

@@ -17,6 +17,12 @@ class ParticleFrames : public Observer {
  public:
   std::string name() const override { return "frames"; }
   int frames_per_cycle() const override { return per_cycle_; }
+  ParticleFrames() = default;
+  ParticleFrames(const ParticleFrames&) = delete;
+  ParticleFrames& operator=(const ParticleFrames&) = delete;
+  /// A run that ends without finish() (an error) and without a checkpoint to continue from leaves
+  /// no partial dump behind.
+  ~ParticleFrames() override;
   bool needs_wall_tangential() const override { return true; }
   void begin(const RunContext& ctx) override;
   void on_frame(const Frame& f) override;
@@ -35,6 +41,7 @@ class ParticleFrames : public Observer {
   std::vector<std::pair<double, std::string>> particles_, container_;
   long frames_ = 0;
   bool wall_force_known_ = false;
+  bool finished_ = false, checkpointed_ = false;
   std::string dump_tmp_;
 };
 

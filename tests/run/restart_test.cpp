@@ -314,3 +314,28 @@ TEST(Restart, ADamagedBedIsRefusedNamingTheFieldAndADamagedCheckpointIsDropped) 
 
 }  // namespace
 }  // namespace shaker
+
+namespace shaker {
+namespace {
+
+TEST(StateCommand, SaysWhatAStateFileHoldsAndRefusesOneThatIsNot) {
+  test::TempDir dir;
+  nlohmann::json spec = small_bed({"wall_shear"});
+  test::write_json(dir / "s.json", spec);
+  ASSERT_EQ(test::run_shaker("run '" + (dir / "s.json").string() + "' --quiet --save-state settled --out '" + (dir / "o").string() + "'").exit_code, 0);
+  auto text = test::run_shaker("state '" + (dir / "o" / "settled.state").string() + "'");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("60 discs"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("exact into a native scene"), std::string::npos) << text.output;
+  auto json = test::run_shaker("state --json '" + (dir / "o" / "settled.state").string() + "'");
+  ASSERT_EQ(json.exit_code, 0);
+  const nlohmann::json j = nlohmann::json::parse(json.output);
+  EXPECT_EQ(j["phase"], "settled");
+  EXPECT_EQ(j["particles"], 60);
+  auto bad = test::run_shaker("state '" + (dir / "s.json").string() + "'");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("not a shaker state file"), std::string::npos) << bad.output;
+}
+
+}  // namespace
+}  // namespace shaker
