@@ -51,8 +51,10 @@ class WallBandFlux {
   double depth_high() const { return y_hi_; }
 
   void persist(StateArchive& a) {
-    for (auto [name, f] : {std::pair{"left_wall", &left_}, std::pair{"right_wall", &right_}})
-      a.nest(name, [&](StateArchive& s) { s("nx", f->nx), s("ny", f->ny), s("tx", f->tx), s("ty", f->ty), s("x0", f->x0); });
+    const auto frame = [&](const char* name, SideWallFrame& f) {
+      a.nest(name, [&](StateArchive& s) { s("nx", f.nx), s("ny", f.ny), s("tx", f.tx), s("ty", f.ty), s("x0", f.x0); });
+    };
+    frame("left_wall", left_), frame("right_wall", right_);
     a("W", W_), a("band", band_), a("y_lo", y_lo_), a("y_hi", y_hi_), a("row", row_), a("rows", rows_);
     a("row_n", row_n_), a("row_dy", row_dy_);
     a("band_n_left", band_n_[0]), a("band_n_right", band_n_[1]), a("band_dy_left", band_dy_[0]), a("band_dy_right", band_dy_[1]);
