@@ -50,7 +50,9 @@ class NativeBackend final : public Backend {
 
  private:
   // Restart (native_restart.cpp).
-  nlohmann::json dynamics_key() const;  ///< what a saved state must share with this backend to be exact
+  /// What a saved state must share with this backend to be exact; `shaking`: the container's clock
+  /// has started (the vibration is then part of it).
+  nlohmann::json dynamics_key(bool shaking) const;
   void persist(StateArchive& a);        ///< the members a step carries to the next
   void check_restored(std::size_t n) const;  ///< throws StateError for a restored state a step could not use
   // Stages of a step (step_stages.cpp).

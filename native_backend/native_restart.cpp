@@ -21,7 +21,7 @@ std::string hex(double v) {
 
 }  // namespace
 
-nlohmann::json NativeBackend::dynamics_key() const {
+nlohmann::json NativeBackend::dynamics_key(bool shaking) const {
   // Everything the saved members were made with. The vibration only once the container moves: a
   // settled bed can be shaken at any amplitude, a shaking one only at its own.
   const ContainerSpec& c = scene_.container;
@@ -43,7 +43,7 @@ nlohmann::json NativeBackend::dynamics_key() const {
                       {"container", {{"present", c.present}, {"floor", c.floor}, {"left", c.left}, {"right", c.right},
                                      {"width", hex(c.width)}, {"wall_height", hex(c.wall_height)},
                                      {"tilt_left", hex(c.tilt_left)}, {"tilt_right", hex(c.tilt_right)}}}};
-  if (motion_.started())
+  if (shaking)
     k["vibration"] = {{"amplitude", hex(scene_.vibration.amplitude)}, {"frequency", hex(scene_.vibration.frequency)},
                       {"ramp_cycles", scene_.vibration.ramp_cycles}};
   return k;
@@ -87,7 +87,7 @@ void NativeBackend::check_restored(std::size_t n) const {
 nlohmann::json NativeBackend::save_state() const {
   if (ahead_) throw std::logic_error("native backend: save_state() called from advance()'s after_step");
   StateArchive a;
-  nlohmann::json key = dynamics_key();
+  nlohmann::json key = dynamics_key(motion_.started());
   a("key", key);
   const_cast<NativeBackend*>(this)->persist(a);  // persist only reads when saving
   return a.take();
@@ -97,10 +97,7 @@ RestoreOutcome NativeBackend::restore_state(const nlohmann::json& saved) {
   if (!saved.is_object() || !saved.contains("key")) return {false, "the state holds no native backend section"};
   // The clock decides whether the vibration belongs to the key: compare with the saved one's.
   const bool saved_started = saved.contains("container_clock") && saved["container_clock"].value("started", false);
-  ContainerMotion probe = motion_;
-  if (saved_started && !motion_.started()) motion_.start(0);
-  nlohmann::json key = dynamics_key();
-  motion_ = probe;
+  const nlohmann::json key = dynamics_key(saved_started);
   const nlohmann::json& theirs = saved["key"];
   for (auto it = key.begin(); it != key.end(); ++it)
     if (!theirs.contains(it.key()) || theirs[it.key()] != it.value())

@@ -46,16 +46,10 @@ double kinetic_energy(const ParticleState& s) {
 
 /// FNV-1a over the bytes of the final state: equal hashes = bitwise identical runs.
 std::string state_hash(const ParticleState& s) {
-  std::uint64_t h = 1469598103934665603ull;
+  std::string bytes;
   for (const auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.omega})
-    for (double x : *v) {
-      unsigned char b[sizeof x];
-      std::memcpy(b, &x, sizeof x);
-      for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
-    }
-  char out[17];
-  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
-  return out;
+    bytes.append(reinterpret_cast<const char*>(v->data()), v->size() * sizeof(double));
+  return text_hash(bytes);
 }
 
 using Files = std::vector<std::pair<std::string, std::string>>;

@@ -35,7 +35,6 @@ class StateArchive {
   bool saving() const { return saving_; }
   const nlohmann::json& json() const { return j_; }
   nlohmann::json take() { return std::move(j_); }
-  bool has(const char* name) const { return j_.contains(name); }
 
   template <class T>
   void operator()(const char* name, T& v) {
