@@ -49,7 +49,7 @@ std::vector<json> coverage_specs() {
         {"duration", 0},
         {"until", {{"observables.convection.left.band_dy_rel_over_d_per_cycle", {{"ci_half_width_abs", 0.004}}},
                    {"max_cycles", 400}}}}},
-      {"observables", {"displacement_field", "convection", "wall_shear", "wall_contacts", "bed_state", "momentum_closure", "frames"}},
+      {"observables", {"displacement_field", "convection", "wall_shear", "wall_contacts", "bed_state", "momentum_closure", "surface_profile", "frames"}},
       {"frames", {{"per_cycle", 8}, {"cycles", {0, 10}}, {"formats", {"vtp", "lammps"}}}},
       {"native",
        {{"clamp_normal", false}, {"coulomb_cap", "positive_normal"}, {"skin_over_d", 0.2}, {"max_overlap_fraction", 0.1},

@@ -11,6 +11,7 @@
 #include "observe/observer.h"
 #include "observe/particle_frames.h"
 #include "observe/stability_audit.h"
+#include "observe/surface_profile.h"
 #include "observe/wall_contacts.h"
 #include "observe/wall_shear.h"
 
@@ -35,6 +36,7 @@ const ObserverRow kObserverTable[] = {
     {"wall_contacts", make<WallContacts>},
     {"bed_state", make<BedState>},
     {"momentum_closure", make<MomentumClosure>},
+    {"surface_profile", make<SurfaceProfile>},
     {"stability_audit", make<StabilityAudit>},
     {"frames", make<ParticleFrames>},
 };

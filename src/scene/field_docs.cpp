@@ -198,7 +198,7 @@ const std::vector<FieldDoc>& scene_field_docs() {
        "Stopping rule: measure_cycles, then twice as many, … up to `max_cycles`, until every named 95 % interval is tight: `{\"observables.<name>.<value>\": {\"ci_half_width_rel\": x} or {\"ci_half_width_abs\": y}, ..., \"max_cycles\": N}`. Each round is a complete run from the same seed.",
        "object", ""},
       {"/observables", "",
-       "What to measure and write (a scene pays only for what it asks for): `displacement_field`, `convection`, `wall_shear`, `wall_contacts`, `bed_state`, `momentum_closure`, `stability_audit` (docs/observables.md).",
+       "What to measure and write (a scene pays only for what it asks for): `displacement_field`, `convection`, `wall_shear`, `wall_contacts`, `bed_state`, `momentum_closure`, `surface_profile`, `stability_audit` (docs/observables.md).",
        "list of names", "none"},
       {"/frames", "",
        "Particle frames for ParaView and OVITO when `observables` has `frames` (docs/frames.md).",

@@ -403,9 +403,9 @@ void parse_run(JsonObject o, Scene& s) {
   o.finish();
 }
 
-const std::vector<std::string> kObservables = {"displacement_field", "convection", "wall_shear",
-                                               "wall_contacts",      "bed_state",  "momentum_closure",
-                                               "stability_audit",    "frames"};
+const std::vector<std::string> kObservables = {"displacement_field", "convection",      "wall_shear",
+                                               "wall_contacts",      "bed_state",       "momentum_closure",
+                                               "surface_profile",    "stability_audit", "frames"};
 
 /// frames: {"per_cycle": N, "cycles": [first, last], "formats": ["vtp", "lammps"]}.
 void parse_frames(JsonObject o, Scene& s) {

@@ -23,7 +23,7 @@ nlohmann::json small_bed() {
   s["container"] = {{"width_over_d", 10}, {"wall_height_over_d", 40}};
   s["run"] = {{"settle", {{"min_time", 0.02}, {"max_time", 0.5}}}, {"warmup_cycles", 3}, {"measure_cycles", 6}};
   s["observables"] = {"displacement_field", "convection", "wall_shear", "wall_contacts", "bed_state",
-                      "momentum_closure", "stability_audit", "frames"};
+                      "momentum_closure", "surface_profile", "stability_audit", "frames"};
   s["frames"] = {{"per_cycle", 2}, {"formats", {"vtp", "lammps"}}};
   return s;
 }
@@ -101,8 +101,9 @@ TEST(Restart, ARunStoppedAfterEachCheckpointAndContinuedHasTheBitsOfTheUninterru
   // The same files, with the same bytes (CSVs, frames, the LAMMPS dump, the ParaView series).
   std::vector<std::string> fa = files_in(dir / "whole"), fb = files_in(out);
   ASSERT_EQ(fa, fb);
-  for (const auto& f : fa)
+  for (const auto& f : fa) {
     if (f != "result.json") EXPECT_EQ(test::read_text(dir / "whole" / f), test::read_text(out / f)) << f;
+  }
 }
 
 TEST(Restart, ACheckpointOfAnotherSpecIsNotUsed) {
