@@ -225,17 +225,23 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
             "net force along the walls / M g (< 0: down on the bed)",
             sweep_series(rs, wall_tilt_fields(), tilt, [&](int c, int p) { return combined_over_weight(rs, c, p, net); }),
             "0", "zero"};
+  const Quantity heap_q = block_quantity("surface_profile", "heap_over_d");
+  Axis heap{"the free surface's heap against the lean", "lean of both side walls θ [deg] (positive: outward)",
+            "centre's surface above the walls' [d] (> 0: a heap)",
+            sweep_series(rs, wall_tilt_fields(), tilt, [&](int c, int p) { return combined(rs, c, p, heap_q); }), "0",
+            "flat"};
   Csv csv({"configuration", "point", "tilt_deg", "band_left_d_per_cycle", "band_left_lo", "band_left_hi", "band_right_d_per_cycle",
            "band_right_lo", "band_right_hi", "direction_left", "direction_right", "net_drag_over_Mg", "net_drag_lo",
            "net_drag_hi", "down_up_ratio", "measured_H_over_d", "compaction_share_left_per_cycle", "onsets_total_per_cycle",
            "onsets_rising_per_cycle", "onsets_falling_per_cycle", "onsets_impact_per_cycle", "onsets_resting_per_cycle",
-           "seeds", "cycles"});
+           "heap_over_d", "heap_lo", "heap_hi", "seeds", "cycles"});
   for (const auto& s : band.series)
     for (const auto& p : s.points) {
       const int c = s.config, q = p.point;
       const Combined l = combined(rs, c, q, wall_quantity(Wall::Left, "band_dy_rel_over_d_per_cycle"));
       const Combined r = combined(rs, c, q, wall_quantity(Wall::Right, "band_dy_rel_over_d_per_cycle"));
       const Combined d = combined_over_weight(rs, c, q, net);
+      const Combined h = combined(rs, c, q, heap_q);
       auto value = [&](const Quantity& qq) { return csv_num(combined(rs, c, q, qq).value); };
       csv.row({rs.configs[static_cast<std::size_t>(c)].label, rs.points[static_cast<std::size_t>(q)].name, csv_num(p.x),
                csv_num(l.value), csv_num(l.lo), csv_num(l.hi), csv_num(r.value), csv_num(r.lo), csv_num(r.hi),
@@ -246,7 +252,8 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
                value(block_quantity("wall_contacts", "onsets_rising_per_cycle")),
                value(block_quantity("wall_contacts", "onsets_falling_per_cycle")),
                value(block_quantity("wall_contacts", "onsets_impact_per_cycle")),
-               value(block_quantity("wall_contacts", "onsets_resting_per_cycle")), std::to_string(l.seeds), csv_num(l.cycles)});
+               value(block_quantity("wall_contacts", "onsets_resting_per_cycle")), csv_num(h.value), csv_num(h.lo),
+               csv_num(h.hi), std::to_string(l.seeds), csv_num(l.cycles)});
     }
   files.push_back({"inclined_walls.csv", csv.str()});
   fig.csv_files = {"inclined_walls.csv"};
@@ -259,7 +266,7 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
                    "lean whose interval lies wholly above zero (a reversal: up at the walls); and the lean at which the "
                    "net side-wall drag changes sign.";
   angles.header = {"configuration", "band at θ = 0 [d/cycle]", "stops (a tenth) at", "reverses at", "drag changes sign at",
-                   "leans measured"};
+                   "heap [d]: θ = 0 → largest lean", "leans measured"};
   for (const auto& s : band.series) {
     const SeriesPoint* zero = nullptr;
     int outward = 0;
@@ -278,9 +285,22 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
         break;
       }
     const bool flows = zero->y.has_interval() && zero->y.lo * zero->y.hi > 0;
+    // The surface at the vertical walls and at the largest lean that measured it.
+    const SeriesPoint *h0 = nullptr, *hl = nullptr;
+    for (const auto& hs : heap.series)
+      if (hs.config == s.config && hs.family == s.family)
+        for (const auto& p : hs.points) {
+          if (!p.y.defined()) continue;
+          if (p.x == 0) h0 = &p;
+          if (p.x > 0 && (!hl || p.x > hl->x)) hl = &p;
+        }
+    std::string heaps = "not measured";
+    if (h0 || hl)
+      heaps = (h0 ? fmt_interval(h0->y) : std::string("n/a")) + " → " +
+              (hl ? fmt_interval(hl->y) + " (" + fmt(hl->x) + "°)" : std::string("n/a"));
     angles.rows.push_back({s.label, fmt_interval(zero->y),
                            flows ? crossing_text(s, 0.1 * zero->y.value) : "no flow at θ = 0 (interval contains 0)", reverses,
-                           d ? crossing_text(*d, 0.0) : "n/a", std::to_string(s.points.size())});
+                           d ? crossing_text(*d, 0.0) : "n/a", heaps, std::to_string(s.points.size())});
   }
   if (!angles.rows.empty()) fig.tables.push_back(angles);
   const std::vector<LeanFit> fits = lean_fits(band.series, rs);
@@ -295,8 +315,10 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
   fig.caption = "Both side walls leaning by θ from the vertical (positive outward: the container wider at the top; the floor "
                 "keeps its width), Table 1 otherwise. Left: the wall-band displacement (docs/observables.md, convection), the "
                 "mean of the two walls, negative when the particles at the walls go down; right: the net force of both walls "
-                "along them, in bed weights. Error bars: 95 % intervals. inclined_walls.csv adds each wall, the directions, "
-                "the bed's measured depth, its compaction and the wall-collision onsets by window.";
+                "along them, in bed weights; third: the free surface's heap at phase 0 (docs/observables.md, surface_profile), "
+                "the middle third's surface above the walls', in d (points without it were measured before the surface "
+                "observable). Error bars: 95 % intervals. inclined_walls.csv adds each wall, the directions, the bed's "
+                "measured depth, its compaction, the heap and the wall-collision onsets by window.";
   if (band.series.empty()) {
     fig.empty_reason = "no runs for this figure (no configuration has a sweep of the side walls' lean)";
     return fig;
@@ -314,6 +336,13 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
   if (!beyond.empty()) fig.caption += " Beyond the drag panel's range: " + beyond + ".";
   fig.panels.push_back(plot_axis(band, "fia", gp));
   fig.panels.push_back(plot_axis(drag, "fib", gp));
+  bool any_heap = false;
+  for (const auto& hs : heap.series)
+    for (const auto& p : hs.points) any_heap = any_heap || p.y.defined();
+  if (any_heap) {
+    heap.key = "top right";
+    fig.panels.push_back(plot_axis(heap, "fic", gp));
+  }
   return fig;
 }
 

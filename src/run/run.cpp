@@ -13,6 +13,7 @@
 #include "run/measure_loop.h"
 #include "run/progress.h"
 #include "run/run_state.h"
+#include "scene/scene_json.h"
 #include "util/state_archive.h"
 #include "util/build_info.h"
 #include "util/host_info.h"
@@ -447,7 +448,7 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
   // complete run from the same seed, until every interval is tight enough. Every round settles and
   // warms up the same bed: with an exact restart the later rounds start from the first round's bed
   // at the end of warm-up (the same bits, less time). A round that ended is noted in
-  // out_dir/rounds.state, so a killed rule goes on from its last round's checkpoint.
+  // out_dir/rounds.json, so a killed rule goes on from its last round's checkpoint.
   Scene s = scene;
   int cycles = scene.run.measure_cycles;
   nlohmann::json rounds = nlohmann::json::array();
@@ -455,13 +456,14 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
   RunOutcome out;
   std::string reason;
   std::optional<SavedState> warmed;
-  const std::filesystem::path rounds_file = opt.out_dir / "rounds.state";
+  const std::filesystem::path rounds_file = opt.out_dir / "rounds.json";
   nlohmann::json finished = nlohmann::json::object();  // checkpoint key of a round -> its outcome
   if (std::error_code ec; std::filesystem::exists(rounds_file, ec)) {
     try {
-      finished = read_saved_state(rounds_file).run.value("rounds", nlohmann::json::object());
-    } catch (const std::exception&) {
+      finished = load_json_file(rounds_file.string());
+    } catch (const std::exception&) {  // a damaged note: the rounds run again
     }
+    if (!finished.is_object()) finished = nlohmann::json::object();
   }
   std::vector<std::filesystem::path> checkpoints;
   for (int round = 1;; ++round) {
@@ -469,10 +471,17 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
     const std::string key = checkpoint_key(s, entry.name);
     nlohmann::json detail;
     bool failed = false, met = false;
-    if (finished.contains(key)) {  // a round that ended before the rule was killed (never the last)
-      const nlohmann::json& f = finished[key];
+    double round_time = 0;
+    const auto note = finished.find(key);
+    const bool noted = note != finished.end() && note->is_object() && note->contains("criteria") &&
+                       note->value("status", nlohmann::json()).is_string() &&
+                       note->value("failed", nlohmann::json()).is_boolean() &&
+                       note->value("met", nlohmann::json()).is_boolean() &&
+                       note->value("wall_time_s", nlohmann::json()).is_number();
+    if (noted) {  // a round that ended before the rule was killed (never the last)
+      const nlohmann::json& f = *note;
       detail = f["criteria"], out.status = f["status"], failed = f["failed"], met = f["met"];
-      machine_time += f.value("wall_time_s", 0.0);
+      round_time = f.value("wall_time_s", 0.0);
     } else {
       files.clear();
       RunOptions o = opt;
@@ -480,23 +489,22 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
       checkpoints.push_back(opt.out_dir / ("checkpoint-" + std::to_string(cycles) + ".state"));
       out = run_once(s, entry, o, files, checkpoints.back(), warmed ? &*warmed : nullptr,
                      entry.exact_restart && !warmed ? &warmed : nullptr);
-      machine_time += out.result.value("wall_time_s", 0.0);
+      round_time = out.result.value("wall_time_s", 0.0);
       // A numerical failure ends the rule; a warning status (suspect, unsettled) is reported and the
       // intervals are still judged.
       failed = out.exit_code != 0;
       met = !failed && criteria_met(out.result, scene.run.until, detail);
     }
+    machine_time += round_time;
     rounds.push_back({{"measure_cycles", cycles}, {"criteria", detail}, {"status", out.status}});
+    if (noted) rounds.back()["from_rounds_note"] = true;  // ended in an earlier process, not run again
     if (failed) reason = "the round failed (status " + out.status + ")";
     else if (met) reason = "every interval met its limit";
     else if (cycles >= scene.run.until.max_cycles) reason = "max_cycles reached with an interval above its limit";
     if (!reason.empty()) break;
     finished[key] = {{"criteria", detail}, {"status", out.status}, {"failed", failed}, {"met", met},
-                     {"wall_time_s", out.result.value("wall_time_s", 0.0)}};
-    SavedState note;
-    note.phase = "rounds";
-    note.run = {{"rounds", finished}};
-    write_saved_state(rounds_file, note);
+                     {"wall_time_s", round_time}};
+    write_file_atomic(rounds_file, finished.dump(1) + "\n");
     cycles = static_cast<int>(std::min<long long>(2LL * cycles, scene.run.until.max_cycles));
   }
   out.result["stopping"] = {{"reason", reason},

@@ -39,7 +39,8 @@ TEST(ObserveTable, OnlyTheNamedOnes) {
 TEST(ObserveTable, EveryObserverCopesWithAStaticScene) {
   // A scene without vibration: steps_per_cycle = 0, no cycles, no steps, no frames.
   Scene s;
-  s.observables = {"displacement_field", "convection", "wall_shear", "wall_contacts", "bed_state", "momentum_closure"};
+  s.observables = {"displacement_field", "convection", "wall_shear", "wall_contacts", "bed_state", "momentum_closure",
+                   "surface_profile"};
   RunContext ctx;
   ctx.scene = &s;
   ctx.dt = 1e-5;

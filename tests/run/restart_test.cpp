@@ -102,7 +102,8 @@ TEST(Restart, ARunStoppedAfterEachCheckpointAndContinuedHasTheBitsOfTheUninterru
   std::vector<std::string> fa = files_in(dir / "whole"), fb = files_in(out);
   ASSERT_EQ(fa, fb);
   for (const auto& f : fa) {
-    if (f != "result.json") EXPECT_EQ(test::read_text(dir / "whole" / f), test::read_text(out / f)) << f;
+    if (f == "result.json") continue;
+    EXPECT_EQ(test::read_text(dir / "whole" / f), test::read_text(out / f)) << f;
   }
 }
 

@@ -2,6 +2,7 @@
 // complete run from the same seed, so the record is exactly the run of its final cycle count.
 
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -62,6 +63,38 @@ TEST(StoppingRule, AnUnreachableLimitDoublesUpToMaxCyclesAndEqualsThePlainRun) {
   const json p = run(dir, plain, "plain");
   EXPECT_EQ(r["final_state_hash"], p["final_state_hash"]);
   EXPECT_EQ(r["observables"]["wall_shear"]["net_tangential_N"], p["observables"]["wall_shear"]["net_tangential_N"]);
+}
+
+TEST(StoppingRule, AKilledRuleDoesNotRunItsEndedRoundsAgainAndADamagedNoteIsIgnored) {
+  test::TempDir dir;
+  json spec = small_bed();
+  spec["run"]["until"] = {{"observables.wall_shear.net_tangential_N", {{"ci_half_width_rel", 1e-9}}}, {"max_cycles", 64}};
+  test::write_json(dir / "s.json", spec);
+  const std::string run = "'" + std::string(SHAKER_EXE) + "' run '" + (dir / "s.json").string() + "' --quiet --out ";
+  // SIGKILL once the first round's outcome is noted (rounds of 2, 4, ... 64 cycles: the rule is then mid-way).
+  const std::string out = (dir / "killed").string();
+  auto killed = test::run_command("(" + run + "'" + out + "' & echo $! > '" + out + ".pid'; wait) & "
+                                  "for i in $(seq 1 2000); do [ -f '" + out + "/rounds.json' ] && break; sleep 0.005; done; "
+                                  "kill -9 $(cat '" + out + ".pid'); wait");
+  ASSERT_TRUE(std::filesystem::exists(dir / "killed" / "rounds.json")) << killed.output;
+  ASSERT_FALSE(std::filesystem::exists(dir / "killed" / "result.json"));
+  auto again = test::run_command(run + "'" + out + "'");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const json r = test::read_json(dir / "killed" / "result.json");
+  ASSERT_EQ(r["stopping"]["rounds"].size(), 6u);
+  EXPECT_TRUE(r["stopping"]["rounds"][0].value("from_rounds_note", false));
+  EXPECT_FALSE(r["stopping"]["rounds"][5].value("from_rounds_note", false));
+  EXPECT_FALSE(std::filesystem::exists(dir / "killed" / "rounds.json"));
+  // The same record as a rule never interrupted, whose note was damaged: it runs every round.
+  std::filesystem::create_directories(dir / "damaged");
+  std::ofstream(dir / "damaged" / "rounds.json") << "{\"not\": [1, 2";
+  ASSERT_EQ(test::run_command(run + "'" + (dir / "damaged").string() + "'").exit_code, 0);
+  const json d = test::read_json(dir / "damaged" / "result.json");
+  EXPECT_FALSE(d["stopping"]["rounds"][0].value("from_rounds_note", false));
+  EXPECT_EQ(r["final_state_hash"], d["final_state_hash"]);
+  ASSERT_EQ(d["stopping"]["rounds"].size(), 6u);
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(r["stopping"]["rounds"][k]["criteria"], d["stopping"]["rounds"][k]["criteria"]) << k;
+  EXPECT_EQ(r["observables"]["wall_shear"]["net_tangential_N"], d["observables"]["wall_shear"]["net_tangential_N"]);
 }
 
 TEST(StoppingRule, BadRulesAreRefusedNamingTheField) {
