@@ -31,7 +31,7 @@ class SurfaceProfile : public Observer {
   nlohmann::json finish() override;
   std::vector<std::pair<std::string, std::string>> files() const override;
 
-  void persist(StateArchive& a) override { a("top", top_); }
+  void persist(StateArchive& a) override { a.sized("top", top_); }
 
  private:
   RunContext ctx_;

@@ -41,6 +41,16 @@ class StateArchive {
     if (saving_) j_[name] = save_value(v);
     else load_value(at(name), v, name);
   }
+  /// A vector the restoring side has already sized (an observer's begin() does): a stored one of
+  /// another length is refused instead of read past.
+  template <class E>
+  void sized(const char* name, std::vector<E>& v) {
+    const std::size_t n = v.size();
+    (*this)(name, v);
+    if (!saving_ && v.size() != n)
+      throw StateError(where_ + ": member '" + name + "' holds " + std::to_string(v.size()) + " values, not " +
+                       std::to_string(n));
+  }
   /// A nested object (a member that has its own persist function).
   void nest(const char* name, const std::function<void(StateArchive&)>& f) {
     if (saving_) {
