@@ -324,6 +324,8 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
     return fig;
   }
   band.key = drag.key = "bottom right";  // the curves run from the lower left to near zero on the right
+  // Room below the flows for the legend (six series with the stopping-rule runs).
+  band.yrange = "[-0.3:0.04]";
   // A bed wedged between inward-leaning walls (Box2D's rigid contacts) carries a standing load of
   // several bed weights that would flatten every other curve: the panel shows [-0.1, 0.06] M g and
   // the caption says which points lie beyond it.
@@ -341,6 +343,7 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
     for (const auto& p : hs.points) any_heap = any_heap || p.y.defined();
   if (any_heap) {
     heap.key = "top right";
+    heap.yrange = "[-1:5]";  // room above the heaps of inward-leaning walls for the legend
     fig.panels.push_back(plot_axis(heap, "fic", gp));
   }
   return fig;

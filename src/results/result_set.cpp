@@ -33,8 +33,9 @@ const std::vector<int>& ResultSet::runs_at(int config, int point) const {
 json point_spec_of(const json& source, const json& record) {
   json p = source.is_object() ? source : json::object();
   // The configuration (backend, contact model, backend settings) and the replicate (seed) are not
-  // part of the scene; the description is free text.
-  for (const char* k : {"backend", "contact_model", "seed", "description"}) p.erase(k);
+  // part of the scene; the description is free text. What a run measures (observables, frames)
+  // changes no bit of its motion, so runs that measure more are still the same scene.
+  for (const char* k : {"backend", "contact_model", "seed", "description", "observables", "frames"}) p.erase(k);
   for (const auto& block : backend_block_names()) p.erase(block);
   // A generated bed given as "count" or as "bed_depth_over_d" is the same scene when the resolved
   // particle count is the same: key it by that count, so the two spellings meet at one point.
@@ -184,6 +185,7 @@ ResultSet load_result_set(const std::vector<fs::path>& dirs, const fs::path& exc
 
   std::map<std::string, int> config_index, point_index;
   std::map<std::tuple<int, int, std::string>, fs::path> seen;  // duplicate (config, point, seed)
+  std::map<std::tuple<int, int, std::string>, std::size_t> seen_run;  // its index in rs.runs
   std::map<std::string, fs::path> seen_wp;                        // duplicate work-precision spec
   std::vector<Configuration> configs;
   std::vector<ScenePoint> points;
@@ -266,10 +268,25 @@ ResultSet load_result_set(const std::vector<fs::path>& dirs, const fs::path& exc
 
     auto key = std::make_tuple(run.config, run.point, run.seed);
     if (auto s = seen.find(key); s != seen.end()) {
-      rs.skipped.push_back({f, "duplicate of " + s->second.string() + " (same configuration, scene point and seed)"});
+      std::string why = "duplicate of " + s->second.string() + " (same configuration, scene point and seed)";
+      // The same run measured more: with the same final state its extra blocks are the kept run's own.
+      json& kept = rs.runs[seen_run[key]].result;
+      if (r.contains("final_state_hash") && kept.contains("final_state_hash") &&
+          r["final_state_hash"] == kept["final_state_hash"] && r.contains("observables") && r["observables"].is_object() &&
+          kept.contains("observables") && kept["observables"].is_object()) {
+        std::string added;
+        for (const auto& [name, block] : r["observables"].items())
+          if (!kept["observables"].contains(name)) {
+            kept["observables"][name] = block;
+            added += (added.empty() ? "" : ", ") + name;
+          }
+        if (!added.empty()) why += "; its " + added + " added to that run (the same final_state_hash)";
+      }
+      rs.skipped.push_back({f, why});
       continue;
     }
     seen[key] = f;
+    seen_run[key] = rs.runs.size();
     run.result = std::move(r);
     rs.runs.push_back(std::move(run));
   }

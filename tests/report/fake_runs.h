@@ -58,6 +58,8 @@ struct FakeRun {
   double band = NAN, band_half = 0.01;
   // wall_shear.csv beside the record (the per-bin window fractions the Fig. 4 shading reads), absent when empty.
   std::string wall_shear_csv;
+  double heap = NAN;  ///< surface_profile.heap_over_d (absent when NaN)
+  std::string hash;   ///< final_state_hash (absent when empty)
 
   nlohmann::json record() const {
     nlohmann::json s = spec;
@@ -87,13 +89,18 @@ struct FakeRun {
         {"phase_deg", {45, 135, 225, 315}}, {"contacts_mean", {13, 12, 5, 9}}, {"per_cycle", {30, 40, 10, 20}},
         {"per_cycle_ci95", {ci(30, 2), ci(40, 2), ci(10, 1), ci(20, 2)}},
         {"ci95", {{"onsets_rising_per_cycle", ci(rising, rising_half)}, {"onsets_falling_per_cycle", ci(falling, falling_half)}}}};
-    return {{"schema_version", 1}, {"status", status}, {"backend", backend}, {"contact_model", model}, {"seed", seed},
+    nlohmann::json out = {{"schema_version", 1}, {"status", status}, {"backend", backend}, {"contact_model", model}, {"seed", seed},
             {"particles", 300}, {"spec", {{"source", s}, {"resolved", nlohmann::json::object()}}},
             {"observables",
              {{"displacement_field", {{"applicable", true}, {"file", "displacement_field.csv"}, {"cycles", cycles}, {"d_mean_m", 1e-3}}},
               {"convection", {{"applicable", true}, {"cycles", cycles}, {"H_over_d", H}, {"left", wall}, {"right", wall}}},
               {"wall_shear", shear},
               {"wall_contacts", contacts}}}};
+    if (!hash.empty()) out["final_state_hash"] = hash;
+    if (std::isfinite(heap))
+      out["observables"]["surface_profile"] = {{"applicable", true}, {"cycles", cycles}, {"heap_over_d", heap},
+                                               {"ci95", {{"heap_over_d", ci(heap, 0.1)}}}};
+    return out;
   }
 
   /// Writes DIR/result.json (and displacement_field.csv).

@@ -397,10 +397,24 @@ TEST(Report, InclinedWallsFigureFollowsTheLeanAndZeroLeanIsTheVerticalContainer)
   fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
   fx::FakeRun base;
   base.band = -0.09;
+  base.hash = "0123456789abcdef";
   base.write(dir / "runs" / "vertical");
+  // The same run (seed, scene, final state) again, measuring the surface too: its surface joins the
+  // first record's run; one with another final state adds nothing.
+  fx::FakeRun again = base;
+  again.spec["observables"] = {"surface_profile"};
+  again.heap = 1.3;
+  again.write(dir / "runs" / "vertical_again");
+  fx::FakeRun other = again;
+  other.hash = "fedcba9876543210";
+  other.heap = 9;
+  other.write(dir / "runs" / "vertical_other");
   fx::FakeRun zero = base;  // the same scene with the lean spelt out: the same point, a second seed
   zero.spec["container"]["wall_tilt_deg"] = 0;
   zero.seed = 2;
+  // It also measures the surface: what a run measures does not make it another scene.
+  zero.spec["observables"].push_back("surface_profile");
+  zero.heap = 1.5;
   zero.write(dir / "runs" / "zero");
   for (double t : {5.0, 10.0}) {
     fx::FakeRun s = base;
@@ -408,6 +422,7 @@ TEST(Report, InclinedWallsFigureFollowsTheLeanAndZeroLeanIsTheVerticalContainer)
     s.band = -0.09 + 0.009 * t;
     s.net = 1e-4;
     s.direction = t == 10 ? "none" : "down";  // the record's own call (one seed)
+    s.heap = t == 10 ? -0.2 : NAN;
     s.write(dir / "runs" / ("lean" + std::to_string(t)));
   }
   auto r = report(dir);
@@ -428,6 +443,12 @@ TEST(Report, InclinedWallsFigureFollowsTheLeanAndZeroLeanIsTheVerticalContainer)
   // no lean goes up; the drag, -3e-4 N at 0 and +1e-4 N at 5 degrees, changes sign at 3.75 degrees.
   EXPECT_NE(md.find("| 9° ["), std::string::npos) << md;
   EXPECT_NE(md.find("| none in the range | 3.75° ["), std::string::npos) << md;
+  // The heap at 0 degrees: seed 2's and seed 1's from its duplicate record; then the largest lean that measured it.
+  EXPECT_NEAR(std::stod(v["heap_over_d"]), 1.4, 1e-12);
+  EXPECT_TRUE(find_row(rows, {{"tilt_deg", "5"}}).at("heap_over_d").empty());
+  EXPECT_NE(md.find("| 1.4 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("] → -0.2 [-0.3, -0.1] (10°) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("its surface_profile added to that run (the same final_state_hash)"), std::string::npos) << md;
   // The points table tells the leaning walls' points apart.
   EXPECT_NE(md.find("container.wall_tilt_deg=10"), std::string::npos);
 }
