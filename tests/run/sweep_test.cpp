@@ -174,7 +174,8 @@ TEST(Sweep, CommittedResultDirectoriesAreStillThePointIds) {
     std::set<std::string> ids;
     for (const auto& q : expand_sweep(test::read_json(spec_file), "")) ids.insert(q.id);
     for (const auto& point : fs::directory_iterator(dir.path())) {
-      if (!point.is_directory()) continue;
+      // A sweep's own hidden directories (the settle cache) are not points.
+      if (!point.is_directory() || point.path().filename().string().starts_with(".")) continue;
       EXPECT_TRUE(ids.count(point.path().filename().string())) << point.path();
       ++checked;
     }
