@@ -59,6 +59,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// A checkpoint whose observers' part cannot be restored (damaged, or its frames' files changed
+/// since): found after the bed was restored, so the run starts again without the checkpoint.
+struct UnreadableObserverState : StateError {
+  using StateError::StateError;
+};
+
 /// Where a run stands: what it has done, so far as a checkpoint must say it.
 enum class Stage { Begin, Settled, WarmingUp, Measuring };
 
@@ -282,12 +288,17 @@ RunOutcome run_once(const Scene& scene, const BackendEntry& entry, const RunOpti
   ctx.out_dir = opt.out_dir;
   ctx.resuming = resume && stage == Stage::Measuring;
   for (auto& o : observers) o->begin(ctx);
-  if (ctx.resuming)
-    for (auto& o : observers) {
-      if (!observer_states.contains(o->name())) throw StateError("checkpoint: no state of the observer " + o->name());
-      StateArchive a(observer_states[o->name()], "checkpoint: observer " + o->name());
-      o->persist(a);
+  if (ctx.resuming) {
+    try {
+      for (auto& o : observers) {
+        if (!observer_states.contains(o->name())) throw StateError("checkpoint: no state of the observer " + o->name());
+        StateArchive a(observer_states[o->name()], "checkpoint: observer " + o->name());
+        o->persist(a);
+      }
+    } catch (const StateError& e) {
+      throw UnreadableObserverState(e.what());
     }
+  }
   if (vibrated) {
     if (stage == Stage::WarmingUp && every > 0 && !failed()) {
       stage = Stage::Measuring;
@@ -427,6 +438,23 @@ bool criteria_met(const nlohmann::json& r, const StopRule& rule, nlohmann::json&
   return all;
 }
 
+/// run_once, and once more without the checkpoint when its observers' part cannot be restored
+/// (the record says which checkpoint was dropped and why, as for a damaged backend part).
+RunOutcome run_once_or_afresh(const Scene& scene, const BackendEntry& entry, const RunOptions& opt, Files& files,
+                              const std::filesystem::path& checkpoint_file, const SavedState* warmed,
+                              std::optional<SavedState>* warmed_out) {
+  try {
+    return run_once(scene, entry, opt, files, checkpoint_file, warmed, warmed_out);
+  } catch (const UnreadableObserverState& e) {
+    std::error_code ec;
+    std::filesystem::remove(checkpoint_file, ec);
+    files.clear();
+    RunOutcome out = run_once(scene, entry, opt, files, checkpoint_file, warmed, warmed_out);
+    out.result["restart"] = {{"from", nullptr}, {"dropped", "checkpoint"}, {"note", e.what()}};
+    return out;
+  }
+}
+
 void write_run(const RunOptions& opt, const Files& files, const nlohmann::json& result) {
   for (const auto& [file, text] : files) write_file_atomic(opt.out_dir / file, text);
   write_file_atomic(opt.out_dir / "result.json", result.dump(1));
@@ -438,7 +466,7 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
   Files files;
   if (!scene.run.until.active()) {
     const std::filesystem::path checkpoint = opt.out_dir / "checkpoint.state";
-    RunOutcome out = run_once(scene, entry, opt, files, checkpoint, nullptr, nullptr);
+    RunOutcome out = run_once_or_afresh(scene, entry, opt, files, checkpoint, nullptr, nullptr);
     write_run(opt, files, out.result);
     std::error_code ec;
     std::filesystem::remove(checkpoint, ec);
@@ -487,7 +515,7 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
       RunOptions o = opt;
       o.label = (opt.label.empty() ? "run" : opt.label) + " (round " + std::to_string(round) + ", " + std::to_string(cycles) + " cycles)";
       checkpoints.push_back(opt.out_dir / ("checkpoint-" + std::to_string(cycles) + ".state"));
-      out = run_once(s, entry, o, files, checkpoints.back(), warmed ? &*warmed : nullptr,
+      out = run_once_or_afresh(s, entry, o, files, checkpoints.back(), warmed ? &*warmed : nullptr,
                      entry.exact_restart && !warmed ? &warmed : nullptr);
       round_time = out.result.value("wall_time_s", 0.0);
       // A numerical failure ends the rule; a warning status (suspect, unsettled) is reported and the

@@ -107,6 +107,35 @@ TEST(Restart, ARunStoppedAfterEachCheckpointAndContinuedHasTheBitsOfTheUninterru
   }
 }
 
+TEST(Restart, ACheckpointWhoseFramesDumpWasCutIsDroppedAndTheRunStartsAfresh) {
+  test::TempDir dir;
+  const nlohmann::json spec = small_bed();
+  const RunOutcome whole = run(spec, dir / "whole");
+  ASSERT_EQ(whole.exit_code, 0);
+  // Stopped after its fourth checkpoint (measuring, 2 cycles in), then the LAMMPS dump the
+  // checkpoint continues is emptied: the observers cannot continue it, the bed could.
+  RunOptions opt;
+  opt.checkpoint_every = 2;
+  opt.interrupt_after_checkpoints = 4;
+  const std::filesystem::path out = dir / "cut";
+  EXPECT_THROW(run(spec, out, opt), RunInterrupted);
+  ASSERT_TRUE(std::filesystem::exists(out / "frames" / ".frames.lammpstrj.tmp"));
+  std::filesystem::resize_file(out / "frames" / ".frames.lammpstrj.tmp", 0);
+  opt.interrupt_after_checkpoints = 0;
+  const RunOutcome again = run(spec, out, opt);
+  ASSERT_EQ(again.exit_code, 0);
+  const nlohmann::json r = test::read_json(out / "result.json");
+  EXPECT_EQ(r["restart"]["dropped"], "checkpoint");
+  EXPECT_NE(r["restart"]["note"].get<std::string>().find("shorter than when the checkpoint was taken"), std::string::npos)
+      << r["restart"];
+  expect_same_numbers(whole.result, r);
+  for (const auto& f : files_in(dir / "whole")) {
+    if (f == "result.json") continue;
+    EXPECT_EQ(test::read_text(dir / "whole" / f), test::read_text(out / f)) << f;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out / "checkpoint.state"));
+}
+
 TEST(Restart, ACheckpointOfAnotherSpecIsNotUsed) {
   test::TempDir dir;
   nlohmann::json spec = small_bed({"wall_shear"});
