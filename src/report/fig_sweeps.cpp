@@ -24,6 +24,13 @@ struct Axis {
   double y_min = -INFINITY;      ///< a physical bound (w/d >= 0): error bars are cut there and marked
 };
 
+/// The series of `a` with the configuration and family of `s` (another panel's), or nullptr.
+const Series* same_series(const Axis& a, const Series& s) {
+  for (const auto& o : a.series)
+    if (o.config == s.config && o.family == s.family) return &o;
+  return nullptr;
+}
+
 /// One panel: each series with error bars (yerrorlines), in its configuration's colour.
 Panel plot_axis(const Axis& a, const std::string& id, const Gnuplot& gp) {
   Panel panel;
@@ -275,9 +282,7 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
       outward += p.x > 0;
     }
     if (!zero || !outward) continue;
-    const Series* d = nullptr;
-    for (const auto& ds : drag.series)
-      if (ds.config == s.config && ds.family == s.family) d = &ds;
+    const Series* d = same_series(drag, s);
     std::string reverses = "none in the range";
     for (const auto& p : s.points)
       if (p.x > 0 && p.y.has_interval() && p.y.lo * zero->y.value < 0 && p.y.hi * zero->y.value < 0) {
@@ -287,13 +292,12 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
     const bool flows = zero->y.has_interval() && zero->y.lo * zero->y.hi > 0;
     // The surface at the vertical walls and at the largest lean that measured it.
     const SeriesPoint *h0 = nullptr, *hl = nullptr;
-    for (const auto& hs : heap.series)
-      if (hs.config == s.config && hs.family == s.family)
-        for (const auto& p : hs.points) {
-          if (!p.y.defined()) continue;
-          if (p.x == 0) h0 = &p;
-          if (p.x > 0 && (!hl || p.x > hl->x)) hl = &p;
-        }
+    if (const Series* hs = same_series(heap, s))
+      for (const auto& p : hs->points) {
+        if (!p.y.defined()) continue;
+        if (p.x == 0) h0 = &p;
+        if (p.x > 0 && (!hl || p.x > hl->x)) hl = &p;
+      }
     std::string heaps = "not measured";
     if (h0 || hl)
       heaps = (h0 ? fmt_interval(h0->y) : std::string("n/a")) + " → " +

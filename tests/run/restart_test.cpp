@@ -65,6 +65,16 @@ std::vector<std::string> files_in(const std::filesystem::path& dir) {
   return out;
 }
 
+/// The same files beside result.json, with the same bytes (CSVs, frames, the LAMMPS dump, the ParaView series).
+void expect_same_files(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const std::vector<std::string> fa = files_in(a), fb = files_in(b);
+  ASSERT_EQ(fa, fb);
+  for (const auto& f : fa) {
+    if (f == "result.json") continue;
+    EXPECT_EQ(test::read_text(a / f), test::read_text(b / f)) << f;
+  }
+}
+
 TEST(Restart, ARunStoppedAfterEachCheckpointAndContinuedHasTheBitsOfTheUninterruptedRun) {
   test::TempDir dir;
   const nlohmann::json spec = small_bed();
@@ -98,13 +108,7 @@ TEST(Restart, ARunStoppedAfterEachCheckpointAndContinuedHasTheBitsOfTheUninterru
   expect_same_numbers(whole.result, continued);
   EXPECT_EQ(continued["restart"]["from"], "checkpoint");
   EXPECT_EQ(continued["restart"]["exact"], true);
-  // The same files, with the same bytes (CSVs, frames, the LAMMPS dump, the ParaView series).
-  std::vector<std::string> fa = files_in(dir / "whole"), fb = files_in(out);
-  ASSERT_EQ(fa, fb);
-  for (const auto& f : fa) {
-    if (f == "result.json") continue;
-    EXPECT_EQ(test::read_text(dir / "whole" / f), test::read_text(out / f)) << f;
-  }
+  expect_same_files(dir / "whole", out);
 }
 
 TEST(Restart, ACheckpointWhoseFramesDumpWasCutIsDroppedAndTheRunStartsAfresh) {
@@ -129,10 +133,7 @@ TEST(Restart, ACheckpointWhoseFramesDumpWasCutIsDroppedAndTheRunStartsAfresh) {
   EXPECT_NE(r["restart"]["note"].get<std::string>().find("shorter than when the checkpoint was taken"), std::string::npos)
       << r["restart"];
   expect_same_numbers(whole.result, r);
-  for (const auto& f : files_in(dir / "whole")) {
-    if (f == "result.json") continue;
-    EXPECT_EQ(test::read_text(dir / "whole" / f), test::read_text(out / f)) << f;
-  }
+  expect_same_files(dir / "whole", out);
   EXPECT_FALSE(std::filesystem::exists(out / "checkpoint.state"));
 }
 
@@ -260,10 +261,10 @@ TEST(Restart, ARunKilledMidwayGoesOnFromItsLastCheckpointWhenStartedAgain) {
   ASSERT_EQ(test::run_shaker("run '" + (dir / "s.json").string() + "' --quiet --out '" + (dir / "whole").string() + "'").exit_code, 0);
   // Killed (SIGKILL) once a checkpoint of the measured cycles is on disk.
   const std::string out = (dir / "killed").string();
-  auto killed = test::run_command("(" + run + "'" + out + "' --checkpoint-every 5 & echo $! > '" + out + ".pid'; wait) & "
-                                  "for i in $(seq 1 600); do [ -f '" + out + "/checkpoint.state' ] && [ $(stat -c %s '" + out +
-                                  "/checkpoint.state') -gt 0 ] && grep -q measuring '" + out + "/checkpoint.state' && break; sleep 0.05; done; "
-                                  "sleep 0.3; kill -9 $(cat '" + out + ".pid'); wait");
+  auto killed = test::run_and_kill_when(run + "'" + out + "' --checkpoint-every 5",
+                                       "[ -f '" + out + "/checkpoint.state' ] && [ $(stat -c %s '" + out +
+                                           "/checkpoint.state') -gt 0 ] && grep -q measuring '" + out + "/checkpoint.state'",
+                                       600, 0.05, 0.3);
   ASSERT_TRUE(std::filesystem::exists(dir / "killed" / "checkpoint.state")) << killed.output;
   ASSERT_FALSE(std::filesystem::exists(dir / "killed" / "result.json"));
   auto again = test::run_command(run + "'" + out + "' --checkpoint-every 5");

@@ -73,9 +73,7 @@ TEST(StoppingRule, AKilledRuleDoesNotRunItsEndedRoundsAgainAndADamagedNoteIsIgno
   const std::string run = "'" + std::string(SHAKER_EXE) + "' run '" + (dir / "s.json").string() + "' --quiet --out ";
   // SIGKILL once the first round's outcome is noted (rounds of 2, 4, ... 64 cycles: the rule is then mid-way).
   const std::string out = (dir / "killed").string();
-  auto killed = test::run_command("(" + run + "'" + out + "' & echo $! > '" + out + ".pid'; wait) & "
-                                  "for i in $(seq 1 2000); do [ -f '" + out + "/rounds.json' ] && break; sleep 0.005; done; "
-                                  "kill -9 $(cat '" + out + ".pid'); wait");
+  auto killed = test::run_and_kill_when(run + "'" + out + "'", "[ -f '" + out + "/rounds.json' ]", 2000, 0.005);
   ASSERT_TRUE(std::filesystem::exists(dir / "killed" / "rounds.json")) << killed.output;
   ASSERT_FALSE(std::filesystem::exists(dir / "killed" / "result.json"));
   auto again = test::run_command(run + "'" + out + "'");

@@ -28,6 +28,13 @@ CommandResult run_command(const std::string& command) {
   return r;
 }
 
+CommandResult run_and_kill_when(const std::string& command, const std::string& ready, int polls, double poll_s,
+                                double after_s) {
+  return run_command("pid=$(mktemp); (" + command + " & echo $! > \"$pid\"; wait) & for i in $(seq 1 " +
+                     std::to_string(polls) + "); do " + ready + " && break; sleep " + std::to_string(poll_s) +
+                     "; done; sleep " + std::to_string(after_s) + "; kill -9 $(cat \"$pid\"); wait; rm -f \"$pid\"");
+}
+
 TempDir::TempDir() {
   std::random_device rd;
   path_ = std::filesystem::temp_directory_path() / ("shaker_test_" + std::to_string(rd()) + std::to_string(rd()));

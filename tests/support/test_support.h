@@ -23,6 +23,10 @@ struct CommandResult {
 CommandResult run_shaker(const std::string& args);
 /// Runs a shell command line.
 CommandResult run_command(const std::string& command);
+/// Starts `command` in the background, polls the shell test `ready` every `poll_s` seconds (at most
+/// `polls` times), waits `after_s` more, then kills the command with SIGKILL: a process killed midway.
+CommandResult run_and_kill_when(const std::string& command, const std::string& ready, int polls, double poll_s,
+                                double after_s = 0);
 
 /// A fresh, empty directory under the system temp dir, removed by the destructor.
 class TempDir {
