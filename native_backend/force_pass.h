@@ -12,7 +12,7 @@
 #include <climits>
 #include <cstdint>
 
-#if defined(__AVX512F__)
+#if defined(__AVX__)
 #include <immintrin.h>
 #endif
 #include <vector>
@@ -27,9 +27,7 @@ namespace shaker::native {
 
 /// Force and torque accumulators: the particle arrays' own.
 struct ForceBuffer {
-  double* fx;
-  double* fy;
-  double* tq;
+  ForceTorque* f;
 };
 
 /// Where a block's pair pass keeps the spring elongations of its entries (the list's own array,
@@ -45,11 +43,12 @@ struct PairTarget {
 /// force, torques and new spring elongation of each.
 struct TouchingPairs {
   std::vector<std::int32_t> entry, i, j;
+  std::vector<double> dx, dy;
   std::vector<double> fx, fy, tq_i, tq_j, xi;
   void reserve(std::size_t n) {
     if (entry.size() >= n) return;
     for (auto* v : {&entry, &i, &j}) v->resize(n);
-    for (auto* v : {&fx, &fy, &tq_i, &tq_j, &xi}) v->resize(n);
+    for (auto* v : {&dx, &dy, &fx, &fy, &tq_i, &tq_j, &xi}) v->resize(n);
   }
 };
 
@@ -63,7 +62,8 @@ template <bool kHistory>
 std::size_t touching_entries(const double* __restrict x, const double* __restrict y, const double* __restrict rs2,
                              const std::int32_t* __restrict owner, const std::int32_t* __restrict partner,
                              double* __restrict xi, std::int32_t k0, std::int32_t k1, std::int32_t* __restrict hit,
-                             std::int32_t* __restrict hit_i, std::int32_t* __restrict hit_j) {
+                             std::int32_t* __restrict hit_i, std::int32_t* __restrict hit_j,
+                             double* __restrict hit_dx, double* __restrict hit_dy) {
   std::size_t hits = 0;
   std::int32_t k = k0;
 #if defined(__AVX512F__) && defined(__AVX512VL__)
@@ -100,6 +100,8 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
                         _mm256_maskz_compress_epi32(touch, _mm256_add_epi32(_mm256_set1_epi32(k - k0), lane)));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit_i + hits), _mm256_maskz_compress_epi32(touch, vi));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(hit_j + hits), _mm256_maskz_compress_epi32(touch, vj));
+    _mm512_storeu_pd(hit_dx + hits, _mm512_maskz_compress_pd(touch, dx));
+    _mm512_storeu_pd(hit_dy + hits, _mm512_maskz_compress_pd(touch, dy));
     hits += static_cast<std::size_t>(__builtin_popcount(touch));
     if constexpr (kHistory)
       _mm512_storeu_pd(xi + (k - k0), _mm512_mul_pd(_mm512_loadu_pd(xi + (k - k0)), _mm512_maskz_mov_pd(touch, one)));
@@ -109,7 +111,7 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
     const std::int32_t i = owner[k], j = partner[k];
     const double dx = x[i] - x[j], dy = y[i] - y[j];
     const bool touch = dx * dx + dy * dy < rs2[k];
-    hit[hits] = k - k0, hit_i[hits] = i, hit_j[hits] = j;
+    hit[hits] = k - k0, hit_i[hits] = i, hit_j[hits] = j, hit_dx[hits] = dx, hit_dy[hits] = dy;
     hits += touch;
     if constexpr (kHistory) xi[k - k0] *= static_cast<double>(touch);
   }
@@ -133,10 +135,12 @@ inline void touching_pair_forces(ConstParticleView p, const PairLaw& pp, double 
   double* __restrict ti = tp.tq_i.data();
   double* __restrict tj = tp.tq_j.data();
   double* __restrict xin = tp.xi.data();
+  const double* __restrict hit_dx = tp.dx.data();
+  const double* __restrict hit_dy = tp.dy.data();
 #pragma omp simd
   for (std::size_t h = 0; h < hits; ++h) {
     const std::int32_t k = hit[h], i = hit_i[h], j = hit_j[h];
-    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], rs = p.r[i] + p.r[j];
+    const double dx = hit_dx[h], dy = hit_dy[h], rs = p.r[i] + p.r[j];
     const double dist = std::sqrt(dx * dx + dy * dy), inv = 1.0 / dist;
     const double nx = dx * inv, ny = dy * inv, delta = rs - dist;
     const double dvx = p.vx[i] - p.vx[j], dvy = p.vy[i] - p.vy[j];
@@ -158,10 +162,12 @@ inline void touching_pair_forces(ConstParticleView p, const PairLaw& pp, double 
 /// spring elongations stored (xi[hit[h]]). A row's own forces are summed apart and added once,
 /// after its last touching pair (hit_i[hits] is the sentinel -1). With kBounded, a partner
 /// j >= own_end (a later block's particle) is not written; without, that branch is not compiled
-/// (the one-thread pass keeps its pointers in registers).
+/// (the one-thread pass keeps its pointers in registers). A pair's force and torque go to a
+/// particle's record in one 4-wide vector operation: the same additions, lane by lane, as three
+/// scalar ones (a row's torque sum tq_i - t is tq_i + (-t), exactly).
 template <bool kHistory, bool kTorque, bool kBounded>
 inline void accumulate_pairs(const TouchingPairs& tp, std::size_t hits, std::int32_t own_end, double* __restrict xi,
-                             double* __restrict fx, double* __restrict fy, double* __restrict tq) {
+                             ForceTorque* __restrict f) {
   const std::int32_t* __restrict hit = tp.entry.data();
   const std::int32_t* __restrict hit_i = tp.i.data();
   const std::int32_t* __restrict hit_j = tp.j.data();
@@ -170,24 +176,41 @@ inline void accumulate_pairs(const TouchingPairs& tp, std::size_t hits, std::int
   const double* __restrict ti = tp.tq_i.data();
   const double* __restrict tj = tp.tq_j.data();
   const double* __restrict xin = tp.xi.data();
+#if defined(__AVX__)
+  auto* out = reinterpret_cast<double*>(f);
+  __m256d sum = _mm256_setzero_pd();  // the row's (fx, fy, tq, -)
+  for (std::size_t h = 0; h < hits; ++h) {
+    const std::int32_t i = hit_i[h], j = hit_j[h];
+    if constexpr (kHistory) xi[hit[h]] = xin[h];
+    sum = _mm256_add_pd(sum, _mm256_set_pd(0.0, kTorque ? -ti[h] : 0.0, cfy[h], cfx[h]));
+    if (!kBounded || j < own_end) {
+      double* fj = out + 4 * static_cast<std::size_t>(j);
+      _mm256_store_pd(fj, _mm256_sub_pd(_mm256_load_pd(fj), _mm256_set_pd(0.0, kTorque ? tj[h] : 0.0, cfy[h], cfx[h])));
+    }
+    if (hit_i[h + 1] != i) {  // the row's last touching pair
+      double* fi = out + 4 * static_cast<std::size_t>(i);
+      _mm256_store_pd(fi, _mm256_add_pd(_mm256_load_pd(fi), sum));
+      sum = _mm256_setzero_pd();
+    }
+  }
+#else
   double fxi = 0, fyi = 0, tqi = 0;
   for (std::size_t h = 0; h < hits; ++h) {
     const std::int32_t i = hit_i[h], j = hit_j[h];
     if constexpr (kHistory) xi[hit[h]] = xin[h];
     fxi += cfx[h], fyi += cfy[h];
-    if (!kBounded || j < own_end) {
-      fx[j] -= cfx[h], fy[j] -= cfy[h];
-      if constexpr (kTorque) tq[j] -= tj[h];
-    }
     if constexpr (kTorque) tqi -= ti[h];
-    const bool last = hit_i[h + 1] != i;
-    fx[i] += last ? fxi : 0.0, fy[i] += last ? fyi : 0.0;  // + 0.0 is exact
-    fxi = last ? 0.0 : fxi, fyi = last ? 0.0 : fyi;
-    if constexpr (kTorque) {
-      tq[i] += last ? tqi : 0.0;
-      tqi = last ? 0.0 : tqi;
+    if (!kBounded || j < own_end) {
+      f[j].x -= cfx[h], f[j].y -= cfy[h];
+      if constexpr (kTorque) f[j].t -= tj[h];
+    }
+    if (hit_i[h + 1] != i) {  // the row's last touching pair
+      f[i].x += fxi, f[i].y += fyi;
+      if constexpr (kTorque) f[i].t += tqi;
+      fxi = 0, fyi = 0, tqi = 0;
     }
   }
+#endif
 }
 
 /// Pair forces of rows [i0, i1) of the half list, accumulated into `out` (for both partners,
@@ -211,10 +234,10 @@ long pair_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw
   const std::size_t hits =
       touching_entries<kHistory>(p.x.data(), p.y.data(), nl.touch_distance2().data(), nl.owner().data(),
                                  nl.partner().data(), xi, k0, k1, touching_pairs.entry.data(), touching_pairs.i.data(),
-                                 touching_pairs.j.data());
+                                 touching_pairs.j.data(), touching_pairs.dx.data(), touching_pairs.dy.data());
   touching_pairs.i[hits] = -1;  // no row: the last touching pair ends its row
   touching_pair_forces<N, D, T, Clamp>(p.view(), pp, dt, xi, touching_pairs, hits);
-  accumulate_pairs<kHistory, kTorque, kBounded>(touching_pairs, hits, target.own_end, xi, out.fx, out.fy, out.tq);
+  accumulate_pairs<kHistory, kTorque, kBounded>(touching_pairs, hits, target.own_end, xi, out.f);
   return static_cast<long>(hits);
 }
 
@@ -244,6 +267,7 @@ void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const
       const double dx = x[i] - x[j], dy = y[i] - y[j];
       if (dx * dx + dy * dy < rs2[k]) {
         tp.entry[hits] = k, tp.i[hits] = static_cast<std::int32_t>(i), tp.j[hits] = j;
+        tp.dx[hits] = dx, tp.dy[hits] = dy;
         ++hits;
       }
     }
@@ -254,8 +278,8 @@ void earlier_rows_forces(const ParticleArrays& p, const NeighbourList& nl, const
   touching_pair_forces<N, D, T, Clamp>(p.view(), pp, dt, xi, tp, hits);
   for (std::size_t h = 0; h < hits; ++h) {
     const auto j = static_cast<std::size_t>(tp.j[h]);
-    out.fx[j] -= tp.fx[h], out.fy[j] -= tp.fy[h];
-    if constexpr (kTorque) out.tq[j] -= tp.tq_j[h];
+    out.f[j].x -= tp.fx[h], out.f[j].y -= tp.fy[h];
+    if constexpr (kTorque) out.f[j].t -= tp.tq_j[h];
   }
 }
 
@@ -304,8 +328,8 @@ long wall_forces(ParticleView p, const PairLaw& floor_law, const PairLaw& side_l
           ft = TangentialKernel<T>::force(ut, fn, delta, dt, kHistory ? wc.xi[wall][i] : unused, pw);
         }
         const double cfx = fn * nx - ft * ny, cfy = fn * ny + ft * nx;
-        p.fx[i] += cfx, p.fy[i] += cfy;
-        if constexpr (kTorque) p.tq[i] -= p.r[i] * ft;
+        p.f[i].x += cfx, p.f[i].y += cfy;
+        if constexpr (kTorque) p.f[i].t -= p.r[i] * ft;
         if (!wc.ft[wall].empty()) wc.ft[wall][i] = ft;  // for frames only
         if constexpr (Record) loads.add(wall, cfx, cfy, !(wc.touching[i] & (1u << wall)));
       }

@@ -79,7 +79,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
     nl_.build(p_.x, p_.y, p_.r);
   }
   limits_.energy_scale += initial_elastic_energy();
-  for (std::size_t i = 0; i < n; ++i) p_.fx[i] = 0, p_.fy[i] = -s.gravity * p_.m[i], p_.tq[i] = 0;  // see kick_drift
+  for (std::size_t i = 0; i < n; ++i) p_.f[i] = {0, -s.gravity * p_.m[i], 0};  // see kick_drift
   compute_forces();  // forces at t = 0 for the first half kick
 }
 
@@ -133,9 +133,9 @@ void NativeBackend::read_state(ParticleState& out) const {
       out.wall_tangential[i] = ((w & 2) ? wc_.ft[1][k] : 0.0) - ((w & 4) ? wc_.ft[2][k] : 0.0);
     }
     if (kick_pending_) {  // the deferred half kick, the same expression as kick()
-      out.vx[i] += h * p_.fx[k] * p_.inv_m[k];
-      out.vy[i] += h * p_.fy[k] * p_.inv_m[k];
-      if (rotation_) out.omega[i] += h * p_.tq[k] * p_.inv_I[k];
+      out.vx[i] += h * p_.f[k].x * p_.inv_m[k];
+      out.vy[i] += h * p_.f[k].y * p_.inv_m[k];
+      if (rotation_) out.omega[i] += h * p_.f[k].t * p_.inv_I[k];
     }
   }
 }

@@ -54,6 +54,7 @@ class NativeBackend final : public Backend {
   /// has started (the vibration is then part of it).
   nlohmann::json dynamics_key(bool shaking) const;
   void persist(StateArchive& a);        ///< the members a step carries to the next
+  void persist_forces(StateArchive& a);
   void check_restored(std::size_t n) const;  ///< throws StateError for a restored state a step could not use
   // Stages of a step (step_stages.cpp).
   /// Kick (half step) and drift of particles [i0, i1), with the rebuild test; see first_half's comment.

@@ -54,7 +54,7 @@ void NativeBackend::persist(StateArchive& a) {
   a("kick_pending", kick_pending_);
   a("id", id_);
   a("x", p_.x), a("y", p_.y), a("vx", p_.vx), a("vy", p_.vy), a("w", p_.w);
-  a("fx", p_.fx), a("fy", p_.fy), a("tq", p_.tq);
+  persist_forces(a);
   a("wall_xi_floor", wc_.xi[0]), a("wall_xi_left", wc_.xi[1]), a("wall_xi_right", wc_.xi[2]);
   a("wall_touching", wc_.touching);
   a("wall_ft_floor", wc_.ft[0]), a("wall_ft_left", wc_.ft[1]), a("wall_ft_right", wc_.ft[2]);
@@ -63,12 +63,26 @@ void NativeBackend::persist(StateArchive& a) {
   a.nest("container_clock", [&](StateArchive& s) { motion_.persist(s); });
 }
 
+/// The force records as three arrays, fx, fy and tq (the saved state's layout). Restored records
+/// of unequal arrays are left empty, which check_restored refuses.
+void NativeBackend::persist_forces(StateArchive& a) {
+  std::vector<double> fx, fy, tq;
+  if (a.saving())
+    for (const ForceTorque& q : p_.f) fx.push_back(q.x), fy.push_back(q.y), tq.push_back(q.t);
+  a("fx", fx), a("fy", fy), a("tq", tq);
+  if (a.saving()) return;
+  p_.f.clear();
+  if (fx.size() != fy.size() || fx.size() != tq.size()) return;
+  for (std::size_t i = 0; i < fx.size(); ++i) p_.f.push_back({fx[i], fy[i], tq[i]});
+}
+
 void NativeBackend::check_restored(std::size_t n) const {
   // A damaged file whose key still matches must not index past an array: every size and index is
   // checked before a step reads them.
   const auto fail = [](const std::string& what) { throw StateError("native backend state: " + what); };
-  for (const auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.w, &p_.fx, &p_.fy, &p_.tq})
+  for (const auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.w})
     if (v->size() != n) fail("a particle array of " + std::to_string(v->size()) + " entries, the scene has " + std::to_string(n));
+  if (p_.f.size() != n) fail("the force arrays have " + std::to_string(p_.f.size()) + " entries (or unequal lengths), the scene has " + std::to_string(n));
   if (id_.size() != n) fail("the slot order has the wrong length");
   std::vector<char> seen(n, 0);
   for (std::int32_t i : id_) {

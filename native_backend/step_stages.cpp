@@ -45,15 +45,11 @@ bool NativeBackend::first_half(std::size_t i0, std::size_t i1, bool pending) {
   const double* xr = nl_.x_ref();
   const double* yr = nl_.y_ref();
   const double lim2 = nl_.rebuild_threshold2(), g = scene_.gravity;
-  bool moved;
-  if (pending) {
-    moved = kick_drift<true>(i0, i1, h, dt, p, g, xr, yr, lim2);
-    if (rotation_) kick_rotation<true, true>(i0, i1, h, p);
-  } else {
-    moved = kick_drift<false>(i0, i1, h, dt, p, g, xr, yr, lim2);
-    if (rotation_) kick_rotation<false, true>(i0, i1, h, p);
-  }
-  return moved;
+  if (rotation_)
+    return pending ? kick_drift<true, true>(i0, i1, h, dt, p, g, xr, yr, lim2)
+                   : kick_drift<false, true>(i0, i1, h, dt, p, g, xr, yr, lim2);
+  return pending ? kick_drift<true, false>(i0, i1, h, dt, p, g, xr, yr, lim2)
+                 : kick_drift<false, false>(i0, i1, h, dt, p, g, xr, yr, lim2);
 }
 
 void NativeBackend::apply_pending_kick() {
@@ -67,7 +63,7 @@ void NativeBackend::apply_pending_kick() {
 void NativeBackend::second_half_kick(std::size_t i0, std::size_t i1) {
   const double h = 0.5 * plan_.dt;
   kick(i0, i1, h, p_.view());
-  if (rotation_) kick_rotation<false, false>(i0, i1, h, p_.view());  // the torque is not written
+  if (rotation_) kick_rotation(i0, i1, h, p_.view());
 }
 
 /// Every sort_interval rebuilds, re-sorts the arrays by space before the rebuild (the list is
@@ -84,6 +80,8 @@ void NativeBackend::sort_spatially() {
   const std::vector<std::int32_t> where = inverse_order(order);
   std::vector<double> scratch;
   for (auto* v : p_.all()) apply_order(*v, order, scratch);
+  std::vector<ForceTorque> scratch_f;
+  apply_order(p_.f, order, scratch_f);
   for (auto& v : wc_.xi) apply_order(v, order, scratch);
   for (auto& v : wc_.ft)
     if (!v.empty()) apply_order(v, order, scratch);
@@ -130,12 +128,10 @@ template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool Rec
 void NativeBackend::force_block(int t) {
   const std::size_t n = p_.size();
   const double dt = plan_.dt;  // the forces start at (0, -g m, 0): see kick_drift
-  double* fx = p_.fx.data();
-  double* fy = p_.fy.data();
-  double* tq = p_.tq.data();
+  ForceTorque* f = p_.f.data();
   if (threads_ == 1) {
     WallLoadSum sum{loads_};
-    contacts_ = pair_forces<N, D, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {fx, fy, tq}, touching_[0],
+    contacts_ = pair_forces<N, D, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {f}, touching_[0],
                                             {nl_.history().data(), 0, INT32_MAX});
     contacts_ += wall_forces<N, D, T, Clamp, Record>(p_.view(), law_.pw, side_law_, g_, wc_, dt, wall_candidates_.index().data(), 0,
                                                      wall_candidates_.index().size(), sum);
@@ -150,7 +146,7 @@ void NativeBackend::force_block(int t) {
   // reads are written to a copy until the barrier (gather_thread_results puts them in the list).
   const auto ut = static_cast<std::size_t>(t);
   const std::size_t r0 = sched_.row_split[ut], r1 = sched_.row_split[ut + 1], d = sched_.deferred_from[ut];
-  const ForceBuffer out{fx, fy, tq};
+  const ForceBuffer out{f};
   if (sched_.earlier_from[ut] < r0)
     earlier_rows_forces<N, D, T, Clamp>(p_, nl_, law_.pp, dt, sched_.earlier_from[ut], r0, r1, out, touching_[ut]);
   std::vector<double>& history = nl_.history();

@@ -71,9 +71,9 @@ void PairForcesSpringCoulomb(benchmark::State& state) {
   long touching = 0;
   for (auto _ : state) {
     touching = pair_forces<NormalModel::Linear, DampingModel::ConstantDashpot, TangentialModel::SpringCoulomb, false>(
-        p, nl, table1_pp(), 3.5e-6, 0, n, {p.fx.data(), p.fy.data(), p.tq.data()}, scratch,
+        p, nl, table1_pp(), 3.5e-6, 0, n, {p.f.data()}, scratch,
         {nl.history().data(), 0, INT32_MAX});
-    benchmark::DoNotOptimize(p.fx.data());
+    benchmark::DoNotOptimize(p.f.data());
   }
   state.counters["touching_per_particle"] = static_cast<double>(touching) / static_cast<double>(n);
   state.counters["listed_per_particle"] = static_cast<double>(nl.pair_count()) / static_cast<double>(n);
@@ -125,7 +125,7 @@ void KickDrift(benchmark::State& state) {
   ParticleArrays p = dense_bed(n);
   std::vector<double> xr = p.x, yr = p.y;
   for (auto _ : state) {
-    bool moved = kick_drift<true>(0, n, 1.75e-6, 3.5e-6, p.view(), 9.81, xr.data(), yr.data(), 1e-8);
+    bool moved = kick_drift<true, true>(0, n, 1.75e-6, 3.5e-6, p.view(), 9.81, xr.data(), yr.data(), 1e-8);
     benchmark::DoNotOptimize(moved);
   }
   state.counters["ns_per_particle"] = per_particle(n);

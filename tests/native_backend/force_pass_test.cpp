@@ -50,8 +50,9 @@ TEST(NativeTouchTest, CompactsExactlyTheOverlappingEntriesAndDropsSeparatedSprin
     SCOPED_TRACE(k0);
     std::vector<double> got_xi = xi;
     std::vector<std::int32_t> hit(static_cast<std::size_t>(m + 8)), hi(hit.size()), hj(hit.size());
+    std::vector<double> hdx(hit.size()), hdy(hit.size());
     const std::size_t hits = touching_entries<true>(x.data(), y.data(), nl.touch_distance2().data(), nl.owner().data(),
-                                                    nl.partner().data(), got_xi.data() + k0, k0, m, hit.data(), hi.data(), hj.data());
+                                                    nl.partner().data(), got_xi.data() + k0, k0, m, hit.data(), hi.data(), hj.data(), hdx.data(), hdy.data());
     std::vector<std::int32_t> expected;
     for (std::int32_t k : want)
       if (k >= k0) expected.push_back(k);
