@@ -223,8 +223,8 @@ inline void accumulate_pairs(const TouchingPairs& tp, std::size_t hits, std::int
 /// touching pair, independent of the others (vectorised). (3) The accumulation, in the order of a
 /// loop over rows: the same additions in the same order as one fused loop, so the split changes
 /// no bit.
-template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool kBounded = false>
-long pair_forces(const ParticleArrays& p, const NeighbourList& nl, const PairLaw& pp, double dt, std::size_t i0,
+template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp, bool kBounded = false, class PairList>
+long pair_forces(const ParticleArrays& p, const PairList& nl, const PairLaw& pp, double dt, std::size_t i0,
                  std::size_t i1, ForceBuffer out, TouchingPairs& touching_pairs, PairTarget target) {
   constexpr bool kHistory = kTangentialHistory<T>;
   constexpr bool kTorque = kTangentialForce<T>;

@@ -13,12 +13,15 @@ namespace shaker::native {
 /// the next force pass's starting value (0, -g m, 0), whole (set here, while the forces are in
 /// cache, instead of in a sweep of its own). With kPendingKick, the previous step's second half
 /// kick (deferred, see NativeBackend::step) is applied first: the same two additions in the same
-/// order as two separate passes, so the same bits. Returns true when some particle has moved more
-/// than sqrt(limit2) from its position at the last neighbour-list build (xr, yr).
+/// order as two separate passes, so the same bits. Returns bit 0 set when some particle has moved
+/// more than sqrt(limit2) from its position at the last neighbour-list build (xr, yr), bit 1 when
+/// one has moved more than sqrt(inner_limit2) from its position when the inner pair list was made
+/// (xs, ys).
 template <bool kPendingKick, bool kSpin>
-inline bool kick_drift(std::size_t i0, std::size_t i1, double h, double dt, ParticleView p, double g,
-                       const double* __restrict xr, const double* __restrict yr, double limit2) {
-  int moved = 0;  // integer OR: vectorises, unlike a max over doubles without fast-math
+inline int kick_drift(std::size_t i0, std::size_t i1, double h, double dt, ParticleView p, double g,
+                      const double* __restrict xr, const double* __restrict yr, double limit2,
+                      const double* __restrict xs, const double* __restrict ys, double inner_limit2) {
+  int moved = 0, moved_inner = 0;  // integer OR: vectorises, unlike a max over doubles without fast-math
   for (std::size_t i = i0; i < i1; ++i) {
     const double fx = p.f[i].x, fy = p.f[i].y, tq = p.f[i].t;
     if constexpr (kPendingKick) {
@@ -34,8 +37,10 @@ inline bool kick_drift(std::size_t i0, std::size_t i1, double h, double dt, Part
     p.y[i] += dt * p.vy[i];
     const double dx = p.x[i] - xr[i], dy = p.y[i] - yr[i];
     moved |= dx * dx + dy * dy > limit2;
+    const double sx = p.x[i] - xs[i], sy = p.y[i] - ys[i];
+    moved_inner |= sx * sx + sy * sy > inner_limit2;
   }
-  return moved != 0;
+  return (moved != 0 ? 1 : 0) | (moved_inner != 0 ? 2 : 0);
 }
 
 /// v += (h/m) F.

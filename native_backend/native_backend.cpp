@@ -38,6 +38,7 @@ NativeBackend::NativeBackend(const Scene& s, int threads)
   if (kernels_.history_size > 1)  // the list and the wall contacts keep one double per contact
     throw std::logic_error("native backend: tangential history of more than one double is not stored");
   nl_ = NeighbourList(s.native.skin_over_d * s.particles.d_mean(), history);
+  inner_ = InnerPairList(kInnerSkinFraction * s.native.skin_over_d * s.particles.d_mean());
 
   check_native_time_step(s, law_);  // the law resolved once (a Hertz calibration takes ~1 s)
 
@@ -142,7 +143,7 @@ void NativeBackend::read_state(ParticleState& out) const {
 
 nlohmann::json NativeBackend::active() const {
   const bool history = !nl_.history().empty() || !wc_.xi[0].empty();
-  std::size_t bytes = nl_.bytes() + wall_candidates_.bytes() + p_.size() * (12 * sizeof(double) + 1 + sizeof(std::int32_t));
+  std::size_t bytes = nl_.bytes() + inner_.bytes() + wall_candidates_.bytes() + p_.size() * (12 * sizeof(double) + 1 + sizeof(std::int32_t));
   for (const auto& v : wc_.xi) bytes += v.capacity() * sizeof(double);
   for (const auto& t : touching_) bytes += t.entry.capacity() * (3 * sizeof(std::int32_t) + 5 * sizeof(double));
   bytes += sched_.bytes();

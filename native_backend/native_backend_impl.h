@@ -14,6 +14,7 @@
 #include "backend/backend.h"
 #include "contact/contact_law.h"
 #include "native_backend/force_pass.h"
+#include "native_backend/inner_pair_list.h"
 #include "native_backend/neighbour_list.h"
 #include "native_backend/particle_arrays.h"
 #include "native_backend/runtime_guard.h"
@@ -90,6 +91,7 @@ class NativeBackend final : public Backend {
   ContainerMotion motion_;
   ParticleArrays p_;
   NeighbourList nl_;
+  InnerPairList inner_;  ///< what the one-thread force pass screens (unused on several threads)
   WallContacts wc_;
   WallCandidates wall_candidates_;
   WallGeometry g_;

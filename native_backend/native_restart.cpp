@@ -103,7 +103,9 @@ nlohmann::json NativeBackend::save_state() const {
   StateArchive a;
   nlohmann::json key = dynamics_key(motion_.started());
   a("key", key);
-  const_cast<NativeBackend*>(this)->persist(a);  // persist only reads when saving
+  auto* self = const_cast<NativeBackend*>(this);
+  self->inner_.sync_to(self->nl_);  // the springs in use, into the list that is saved
+  self->persist(a);  // persist only reads when saving
   return a.take();
 }
 
@@ -127,6 +129,7 @@ RestoreOutcome NativeBackend::restore_state(const nlohmann::json& saved) {
   }
   StateArchive a(saved, "native backend state");
   persist(a);
+  inner_.forget();  // made again from the restored list
   check_restored(n);
   for (std::size_t k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(id_[k]);

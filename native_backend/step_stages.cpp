@@ -28,6 +28,7 @@ void NativeBackend::step() {
   kick_pending_ = false;
   t_ = static_cast<double>(++steps_) * plan_.dt;  // from the step count: no accumulated round-off
   if (moved) {
+    inner_.release(nl_);  // its springs into the list before the list is renumbered or rebuilt
     sort_if_due();
     if (!nl_.build(p_.x, p_.y, p_.r)) return fail_at_rebuild();
   }
@@ -45,11 +46,18 @@ bool NativeBackend::first_half(std::size_t i0, std::size_t i1, bool pending) {
   const double* xr = nl_.x_ref();
   const double* yr = nl_.y_ref();
   const double lim2 = nl_.rebuild_threshold2(), g = scene_.gravity;
-  if (rotation_)
-    return pending ? kick_drift<true, true>(i0, i1, h, dt, p, g, xr, yr, lim2)
-                   : kick_drift<false, true>(i0, i1, h, dt, p, g, xr, yr, lim2);
-  return pending ? kick_drift<true, false>(i0, i1, h, dt, p, g, xr, yr, lim2)
-                 : kick_drift<false, false>(i0, i1, h, dt, p, g, xr, yr, lim2);
+  // The inner list's move test on one thread only (several threads screen the whole list): with
+  // no list made yet, the whole list's reference and an infinite limit stand in.
+  const bool inner = threads_ == 1 && !inner_.stale(nl_);
+  const double* xs = inner ? inner_.x_ref() : xr;
+  const double* ys = inner ? inner_.y_ref() : yr;
+  const double lim_inner2 = inner ? inner_.remake_threshold2() : INFINITY;
+  const int moved = rotation_ ? (pending ? kick_drift<true, true>(i0, i1, h, dt, p, g, xr, yr, lim2, xs, ys, lim_inner2)
+                                         : kick_drift<false, true>(i0, i1, h, dt, p, g, xr, yr, lim2, xs, ys, lim_inner2))
+                              : (pending ? kick_drift<true, false>(i0, i1, h, dt, p, g, xr, yr, lim2, xs, ys, lim_inner2)
+                                         : kick_drift<false, false>(i0, i1, h, dt, p, g, xr, yr, lim2, xs, ys, lim_inner2));
+  if (moved & 2) inner_.moved();
+  return (moved & 1) != 0;
 }
 
 void NativeBackend::apply_pending_kick() {
@@ -89,6 +97,7 @@ void NativeBackend::sort_spatially() {
   apply_order(wc_.touching, order, scratch8);
   std::vector<std::int32_t> scratch32;
   apply_order(id_, order, scratch32);
+  inner_.release(nl_);
   nl_.renumber(where);
   wall_candidates_.renumber(where);
   ++sorts_;
@@ -131,8 +140,8 @@ void NativeBackend::force_block(int t) {
   ForceTorque* f = p_.f.data();
   if (threads_ == 1) {
     WallLoadSum sum{loads_};
-    contacts_ = pair_forces<N, D, T, Clamp>(p_, nl_, law_.pp, dt, 0, n, {f}, touching_[0],
-                                            {nl_.history().data(), 0, INT32_MAX});
+    contacts_ = pair_forces<N, D, T, Clamp>(p_, inner_, law_.pp, dt, 0, n, {f}, touching_[0],
+                                            {inner_.history().data(), 0, INT32_MAX});
     contacts_ += wall_forces<N, D, T, Clamp, Record>(p_.view(), law_.pw, side_law_, g_, wc_, dt, wall_candidates_.index().data(), 0,
                                                      wall_candidates_.index().size(), sum);
     return;
@@ -187,6 +196,7 @@ NativeBackend::ForceBlock NativeBackend::pick_force_block() const {
 
 void NativeBackend::compute_forces() {
   prepare_forces();
+  if (threads_ == 1 && inner_.must_remake(nl_)) inner_.make(nl_, p_);
   const ForceBlock block = pick_force_block();
   if (threads_ == 1) {
     (this->*block)(0);

@@ -125,7 +125,7 @@ void KickDrift(benchmark::State& state) {
   ParticleArrays p = dense_bed(n);
   std::vector<double> xr = p.x, yr = p.y;
   for (auto _ : state) {
-    bool moved = kick_drift<true, true>(0, n, 1.75e-6, 3.5e-6, p.view(), 9.81, xr.data(), yr.data(), 1e-8);
+    bool moved = kick_drift<true, true>(0, n, 1.75e-6, 3.5e-6, p.view(), 9.81, xr.data(), yr.data(), 1e-8, xr.data(), yr.data(), 1e-8);
     benchmark::DoNotOptimize(moved);
   }
   state.counters["ns_per_particle"] = per_particle(n);
