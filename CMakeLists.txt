@@ -35,8 +35,21 @@ if(SHAKER_FUZZ)
                       -fno-sanitize-recover=undefined,float-cast-overflow)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
+# GCC 12 takes a Zen 4 for a Zen 3 and vectorises indexed loads (the native pair pass) as
+# vgatherdpd, which on Zen 4 takes about twice as long as the same eight loads one by one
+# (docs/performance.md): on an AMD build machine, loads instead of gathers. Changes no value.
+set(SHAKER_NO_GATHER OFF)
+if(SHAKER_NATIVE_ARCH AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND EXISTS /proc/cpuinfo)
+  file(STRINGS /proc/cpuinfo _vendor LIMIT_COUNT 1 REGEX "^vendor_id")
+  if(_vendor MATCHES "AuthenticAMD")
+    set(SHAKER_NO_GATHER ON)
+  endif()
+endif()
 if(SHAKER_NATIVE_ARCH)
   add_compile_options(-march=native -ffp-contract=off)
+  if(SHAKER_NO_GATHER)
+    add_compile_options(-mtune-ctrl=^use_gather)
+  endif()
 endif()
 # sqrt of a negative number need not set errno: lets the compiler vectorise std::sqrt (the native
 # pair pass). Changes no value: not one of -ffast-math's value-changing flags.
@@ -69,6 +82,9 @@ if(SHAKER_SANITIZE)
 endif()
 if(SHAKER_NATIVE_ARCH)
   string(APPEND SHAKER_BUILD_FLAGS " -march=native -ffp-contract=off")
+  if(SHAKER_NO_GATHER)
+    string(APPEND SHAKER_BUILD_FLAGS " -mtune-ctrl=^use_gather")
+  endif()
 endif()
 string(APPEND SHAKER_BUILD_FLAGS " -fno-math-errno -fopenmp-simd")
 
