@@ -68,11 +68,12 @@ inline __m512d load_eight(const double* __restrict base, const std::int32_t* __r
 #endif
 
 /// Pass (1) of pair_forces: the entries [k0, k1) whose pair overlaps (distance^2 < rs2, the
-/// list's (r_i + r_j)^2), compacted into hit (entry - k0), hit_i, hit_j; a separated pair's
-/// spring is dropped (xi *= 0 or 1, exact: not a branch). xi holds the entries from k0 on.
-/// Returns the number of touching entries. With AVX-512, eight entries per instruction (gathers,
-/// a mask compare, compress stores); the same comparisons and products as the scalar loop, so the
-/// two give the same bits.
+/// list's (r_i + r_j)^2), compacted into hit (entry - k0), hit_i, hit_j, with their separation
+/// (hit_dx, hit_dy: pass (2) reads it instead of the positions); a separated pair's spring is
+/// dropped (xi *= 0 or 1, exact: not a branch). xi holds the entries from k0 on. Returns the
+/// number of touching entries. With AVX-512, eight entries per instruction (load_eight, a mask
+/// compare, compress stores); the same comparisons and products as the scalar loop, so the two
+/// give the same bits.
 template <bool kHistory>
 std::size_t touching_entries(const double* __restrict x, const double* __restrict y, const double* __restrict rs2,
                              const std::int32_t* __restrict owner, const std::int32_t* __restrict partner,
@@ -89,7 +90,7 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
     const __m256i vj = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(partner + k));
     // The owners of a list's consecutive entries are consecutive rows (2-3 entries a row): when
     // eight entries span fewer than eight rows, one masked load and an in-register permute
-    // replace the owner-side gathers (same values, so the same bits).
+    // replace the owner-side loads (same values, so the same bits).
     __m512d xi_, yi_;
     const std::int32_t base = owner[k], span = owner[k + 7] - base;
     if (span < 8) {
@@ -129,8 +130,8 @@ std::size_t touching_entries(const double* __restrict x, const double* __restric
 }
 
 /// Pass (2) of pair_forces: the force of each of the `hits` touching pairs, independent of the
-/// others: no store that a later pair reads, so the compiler vectorises it (gathers; sqrt and
-/// division are correctly rounded in a vector lane as in a scalar). xi[hit[h]] is a pair's spring
+/// others: no store that a later pair reads, so the compiler vectorises it (indexed loads; sqrt
+/// and division are correctly rounded in a vector lane as in a scalar). xi[hit[h]] is a pair's spring
 /// before the step; its new elongation goes to tp.xi.
 template <NormalModel N, DampingModel D, TangentialModel T, bool Clamp>
 inline void touching_pair_forces(ConstParticleView p, const PairLaw& pp, double dt, const double* __restrict xi,
