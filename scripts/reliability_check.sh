@@ -30,6 +30,8 @@ cat > "$W/small.json" <<'EOF'
 EOF
 # A longer one, to be killed midway.
 sed 's/"count": 40/"count": 300/; s/"width_over_d": 8/"width_over_d": 20/; s/"measure_cycles": 3/"measure_cycles": 60/' "$W/small.json" > "$W/long.json"
+# One that no build finishes within the signals' 2 s (it is never run to the end).
+sed 's/"measure_cycles": 60/"measure_cycles": 100000/' "$W/long.json" > "$W/endless.json"
 
 # expect NAME STATUS WORDS -- ARGS...: exit STATUS, output containing WORDS (a grep -E pattern), and
 # no file under the case's --out ($O, made fresh) unless STATUS is 0.
@@ -116,7 +118,7 @@ echo "== signals, resume, shards"
 for sig in KILL TERM INT; do
   rm -rf "$W/sig"
   set -m  # with job control a background job keeps SIGINT (without, the shell ignores it there)
-  "$SHAKER" run "$W/long.json" --quiet --out "$W/sig" > /dev/null 2>&1 &
+  "$SHAKER" run "$W/endless.json" --quiet --out "$W/sig" > /dev/null 2>&1 &
   pid=$!
   set +m
   sleep 2
