@@ -54,8 +54,8 @@ struct TouchingPairs {
 
 #if defined(__AVX512F__) && defined(__AVX512VL__)
 /// The eight doubles base[idx[0]], ..., base[idx[7]], loaded one at a time and put together in a
-/// register: on Zen 4 this takes about half the time of one vgatherdpd (measured: 2.2 against
-/// 4.3 ns for eight doubles from an L1-resident array).
+/// register: on Zen 4 this takes about half the time of one vgatherdpd (2.0 against 4.2 ns for
+/// eight doubles from an L1-resident array: shaker_kernel_bench, EightDoubles*).
 inline __m512d load_eight(const double* __restrict base, const std::int32_t* __restrict idx) {
   const __m128d a = _mm_loadh_pd(_mm_load_sd(base + idx[0]), base + idx[1]);
   const __m128d b = _mm_loadh_pd(_mm_load_sd(base + idx[2]), base + idx[3]);

@@ -35,9 +35,11 @@ void InnerPairList::make(NeighbourList& nl, const ParticleArrays& p) {
   // The touch test with the cut for a radius sum keeps the entries in order and drops the spring
   // of every other one (not touching now), as the force pass's test would.
   k_.resize(m + 8), i_.resize(m + 8), j_.resize(m + 8), dx_.resize(m + 8), dy_.resize(m + 8);
-  const std::size_t kept = touching_entries<true>(
-      p.x.data(), p.y.data(), cut2_.data(), nl.owner().data(), nl.partner().data(), history ? xi.data() : dropped(m),
-      0, static_cast<std::int32_t>(m), k_.data(), i_.data(), j_.data(), dx_.data(), dy_.data());
+  const auto test = [&]<bool kHistory>(double* springs) {
+    return touching_entries<kHistory>(p.x.data(), p.y.data(), cut2_.data(), nl.owner().data(), nl.partner().data(), springs,
+                                      0, static_cast<std::int32_t>(m), k_.data(), i_.data(), j_.data(), dx_.data(), dy_.data());
+  };
+  const std::size_t kept = history ? test.template operator()<true>(xi.data()) : test.template operator()<false>(nullptr);
   k_.resize(kept), i_.resize(kept), j_.resize(kept);
   rs2_.resize(kept);
   xi_.resize(history ? kept : 0);
@@ -56,16 +58,10 @@ void InnerPairList::make(NeighbourList& nl, const ParticleArrays& p) {
   ++remakes_;
 }
 
-/// Springs for the touch test to drop when the list keeps none (frictionless): scratch.
-double* InnerPairList::dropped(std::size_t m) {
-  no_history_.assign(m + 8, 0.0);
-  return no_history_.data();
-}
-
 std::size_t InnerPairList::bytes() const {
   auto cap = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return cap(start_) + cap(j_) + cap(i_) + cap(k_) + cap(rs2_) + cap(xi_) + cap(x_ref_) + cap(y_ref_) + cap(cut2_) +
-         cap(dx_) + cap(dy_) + cap(no_history_);
+         cap(dx_) + cap(dy_);
 }
 
 }  // namespace shaker::native

@@ -73,9 +73,7 @@ class InnerPairList {
   std::vector<double> rs2_, xi_, x_ref_, y_ref_;
   std::vector<double> cut2_;  ///< (r_i + r_j + skin)^2 of the neighbour list's entries
   long cut_for_ = -1;         ///< the list's rebuild count cut2_ was made for
-  std::vector<double> dx_, dy_, no_history_;  ///< scratch of make
-
-  double* dropped(std::size_t m);
+  std::vector<double> dx_, dy_;  ///< scratch of make
 };
 
 }  // namespace shaker::native

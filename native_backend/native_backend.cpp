@@ -143,9 +143,9 @@ void NativeBackend::read_state(ParticleState& out) const {
 
 nlohmann::json NativeBackend::active() const {
   const bool history = !nl_.history().empty() || !wc_.xi[0].empty();
-  std::size_t bytes = nl_.bytes() + inner_.bytes() + wall_candidates_.bytes() + p_.size() * (12 * sizeof(double) + 1 + sizeof(std::int32_t));
+  std::size_t bytes = nl_.bytes() + inner_.bytes() + wall_candidates_.bytes() + p_.size() * (9 * sizeof(double) + sizeof(ForceTorque) + 1 + sizeof(std::int32_t));
   for (const auto& v : wc_.xi) bytes += v.capacity() * sizeof(double);
-  for (const auto& t : touching_) bytes += t.entry.capacity() * (3 * sizeof(std::int32_t) + 5 * sizeof(double));
+  for (const auto& t : touching_) bytes += t.entry.capacity() * (3 * sizeof(std::int32_t) + 7 * sizeof(double));
   bytes += sched_.bytes();
   return {{"contact_model", law_.model.name},
           {"force_kernels", {{"normal", std::string(to_string(kernels_.normal))},

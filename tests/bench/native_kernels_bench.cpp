@@ -132,6 +132,42 @@ void KickDrift(benchmark::State& state) {
 }
 BENCHMARK(KickDrift)->Arg(1000);
 
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+// Eight doubles at random indices of an L1-resident array: one vgatherdpd against load_eight (the
+// touch test's partner loads). docs/performance.md quotes these two on Zen 4.
+struct RandomIndices {
+  std::vector<double> a = std::vector<double>(1024, 1.0);
+  std::vector<std::int32_t> idx = std::vector<std::int32_t>(1 << 14);
+  RandomIndices() {
+    Rng rng(3);
+    for (auto& i : idx) i = static_cast<std::int32_t>(rng.uniform(0, 1023.99));
+  }
+};
+
+void EightDoublesByGather(benchmark::State& state) {
+  RandomIndices r;
+  for (auto _ : state)
+    for (std::size_t k = 0; k + 8 <= r.idx.size(); k += 8) {
+      const __m256i vi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(r.idx.data() + k));
+      benchmark::DoNotOptimize(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, vi, r.a.data(), 8));
+    }
+  state.counters["ns_per_eight"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(r.idx.size() / 8),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(EightDoublesByGather);
+
+void EightDoublesOneByOne(benchmark::State& state) {
+  RandomIndices r;
+  for (auto _ : state)
+    for (std::size_t k = 0; k + 8 <= r.idx.size(); k += 8) benchmark::DoNotOptimize(load_eight(r.a.data(), r.idx.data() + k));
+  state.counters["ns_per_eight"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * static_cast<double>(r.idx.size() / 8),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(EightDoublesOneByOne);
+#endif
+
 /// The whole step of the backend on the baseline scene (Table 1, 1000 particles), settling from the
 /// lattice: contacts are those of a bed coming to rest, not of the shaken bed `shaker bench` times.
 void BaselineStep(benchmark::State& state) {
