@@ -5,6 +5,7 @@
 // parallel region that runs them on every thread; the row split is a ThreadSchedule). Included by
 // those files only.
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -34,12 +35,15 @@ class NativeBackend final : public Backend {
   double dt() const override { return plan_.dt; }
   double time() const override { return t_; }
   long steps_taken() const override { return steps_; }
-  void start_vibration() override { motion_.start(t_); }
+  void start_vibration() override { motion_.start(t_), g_t_ = NAN; }
   void step() override;
   long advance(long steps, const std::function<void()>& after_step) override;
   const NumericalFailure* failure() const override { return failure_ ? &*failure_ : nullptr; }
   void read_state(ParticleState& out) const override;
-  ContainerState container() const override { return {motion_.y(t_), motion_.v(t_)}; }
+  /// The force pass's own (the same function of t_), so an observer's query each step costs no sine.
+  ContainerState container() const override {
+    return t_ == g_t_ ? ContainerState{g_.y_floor, g_.v_wall} : ContainerState{motion_.y(t_), motion_.v(t_)};
+  }
   void record_wall_loads(bool on) override { record_ = on; loads_.clear(); }
   const WallLoads& wall_loads() const override { return loads_; }
   nlohmann::json active() const override;
@@ -114,6 +118,7 @@ class NativeBackend final : public Backend {
   long steps_ = 0;
   long contacts_ = 0;
   std::optional<NumericalFailure> failure_;
+  double g_t_ = NAN;  ///< the time g_'s floor position and velocity are of (NaN: none)
 };
 
 }  // namespace shaker::native

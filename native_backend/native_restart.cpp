@@ -136,6 +136,7 @@ RestoreOutcome NativeBackend::restore_state(const nlohmann::json& saved) {
     p_.r[k] = r[i], p_.m[k] = m[i], p_.inv_m[k] = inv_m[i], p_.inv_I[k] = inv_I[i];
   }
   g_.y_floor = motion_.y(t_), g_.v_wall = motion_.v(t_), g_.top = g_.y_floor + scene_.container.wall_height;  // as prepare_forces left them
+  g_t_ = t_;
   sched_.split_build = -1;  // the threads' row split is made again for the restored list
   failure_.reset();
   return {true, ""};

@@ -119,6 +119,7 @@ void NativeBackend::prepare_forces() {
   g_.y_floor = motion_.y(t_);
   g_.v_wall = motion_.v(t_);
   g_.top = g_.y_floor + scene_.container.wall_height;
+  g_t_ = t_;
   side_law_ = law_.pw;
   if (!scene_.materials.side_friction_phase.empty() && motion_.started()) {
     // The phase of the container's motion at t (y_c = a sin φ); friction only inside the windows.

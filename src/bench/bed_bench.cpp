@@ -22,11 +22,12 @@ BedBench::BedBench(const Scene& scene, const BackendEntry& entry, int threads)
   ParticleState s;
   backend_->read_state(s);
   particles_ = static_cast<int>(s.size());
-  // Warm-up: settle for the spec's minimum time, then two shaken cycles.
+  // Warm-up: settle for the spec's minimum time, then the spec's warm-up cycles (at least two).
   backend_->advance(std::lround(std::max(scene_.run.settle.min_time, 0.05) / backend_->dt()));
   backend_->start_vibration();
-  backend_->advance(2 * steps_per_cycle_);
+  backend_->advance(std::max(2, scene_.run.warmup_cycles) * steps_per_cycle_);
   stop_if_failed();
+  start_ = backend_->save_state();
 }
 
 BedBench::~BedBench() = default;
@@ -46,6 +47,8 @@ void BedBench::stop_if_failed() const {
 }
 
 CycleTiming BedBench::time_cycles(int cycles, bool with_observers) {
+  // Every repeat from the warmed state: bare and observed time the same cycles of the same bed.
+  backend_->restore_state(start_);
   std::vector<std::unique_ptr<Observer>> observers;
   if (with_observers) {
     observers = make_observers(scene_);

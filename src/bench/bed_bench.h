@@ -1,8 +1,12 @@
 #pragma once
-// One shaking bed set up for timing: settled for the spec's minimum time and warmed by two shaken
-// cycles, then timed over whole cycles (side-wall contacts vary through the cycle, so partial
-// cycles mislead), with or without the spec's observers. Shared by every form of `shaker bench`,
-// so a single bench, a round of many and the work-precision table time the same thing.
+// One shaking bed set up for timing: settled for the spec's minimum time and warmed by the spec's
+// warm-up cycles (at least two), then timed over whole cycles (side-wall contacts vary through the
+// cycle, so partial cycles mislead), with or without the spec's observers. Every timed stretch
+// starts from the warmed state (saved once, restored before each), so repeats, rounds, and the
+// bare and observed timings all time the same cycles: the bed's own evolution (a shaken bed's
+// cost per step drifts from cycle to cycle) does not enter a comparison. Shared by every form of
+// `shaker bench`, so a single bench, a round of many and the work-precision table time the same
+// thing.
 
 #include <memory>
 #include <string>
@@ -45,6 +49,7 @@ class BedBench {
   std::unique_ptr<Backend> backend_;
   int particles_ = 0, threads_ = 1;
   long steps_per_cycle_ = 0;
+  nlohmann::json start_;  ///< the backend's state after the warm-up
 };
 
 /// The figures of `shaker bench --json` for paired bare and observed timings of one bed: min and

@@ -1,5 +1,7 @@
 #include "bench/bench_configurations.h"
 
+#include <filesystem>
+
 #include "run/sweep.h"
 #include "scene/scene_json.h"
 #include "util/spec_error.h"
@@ -38,6 +40,10 @@ std::vector<BenchConfiguration> bench_configurations(const std::string& file, co
   std::vector<int> cpus = a.cpus.empty() ? std::vector<int>{-1} : a.cpus;
   std::vector<std::string> binaries = {""};
   binaries.insert(binaries.end(), a.compare.begin(), a.compare.end());
+  // With --compare, this binary is timed as the others are, by its own `bench --json` in a fresh
+  // process each round: two identical binaries, one timed in this process (its bed kept across
+  // rounds) and one as a subprocess, differed by about 5 % (docs/bench.md).
+  const std::string self = a.compare.empty() ? "" : std::filesystem::read_symlink("/proc/self/exe").string();
   std::vector<BenchConfiguration> list;
   for (const auto& p : points)
     for (const auto& v : variants)
@@ -54,7 +60,7 @@ std::vector<BenchConfiguration> bench_configurations(const std::string& file, co
             c.backend = &find_backend(c.scene.backend, a.backend.empty() ? "/backend" : "--backend");
             c.threads = t;
             c.cpu = cpu;
-            c.other_binary = bin;
+            c.other_binary = bin.empty() ? self : bin;
             std::vector<std::string> label;
             if (sweep) {
               label.push_back(p.id);

@@ -62,6 +62,7 @@ nlohmann::json figures_of(const BenchConfiguration& c, const Samples& s, const B
   }
   for (auto it = c.identity.begin(); it != c.identity.end(); ++it) f[it.key()] = it.value();
   f["label"] = c.label;
+  f["timed_in"] = c.other_binary.empty() ? "this process" : "a subprocess";
   f["rounds"] = s.round_bare.size();
   f["round_min_ns_per_particle_step"] = s.round_bare;
   f["round_min_ns_per_particle_step_with_observers"] = s.round_observed;

@@ -86,7 +86,7 @@ TEST(BenchCli, VariantRoundsPrintJsonAndWriteTheSameFile) {
   EXPECT_NE(r.output.find("\"configurations\""), std::string::npos);
 }
 
-TEST(BenchCli, CompareTimesTheOtherBinaryInTheSameRounds) {
+TEST(BenchCli, CompareTimesTheOtherBinaryAndThisOneAlikeInSubprocessesInTheSameRounds) {
   test::TempDir dir;
   test::write_json(dir / "bed.json", tiny_bed());
   auto r = test::run_shaker("bench '" + (dir / "bed.json").string() + "' --compare '" SHAKER_EXE "' --rounds 2 --cycles 1 --json --quiet");
@@ -96,6 +96,7 @@ TEST(BenchCli, CompareTimesTheOtherBinaryInTheSameRounds) {
   EXPECT_EQ(out["configurations"][0]["binary"], "");
   EXPECT_EQ(out["configurations"][1]["binary"], SHAKER_EXE);
   for (const auto& c : out["configurations"]) {
+    EXPECT_EQ(c["timed_in"], "a subprocess");
     EXPECT_EQ(c["rounds"], 2);
     EXPECT_EQ(c["particles"], 50);
     expect_min_le_median(c, "ns_per_particle_step");
