@@ -117,6 +117,7 @@ class NativeBackend final : public Backend {
   double t_ = 0;
   long steps_ = 0;
   long contacts_ = 0;
+  long pair_hits_ = 0;  ///< touching pairs of the last one-thread force pass (touching_[0] holds them)
   std::optional<NumericalFailure> failure_;
   double g_t_ = NAN;  ///< the time g_'s floor position and velocity are of (NaN: none)
 };

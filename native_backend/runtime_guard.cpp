@@ -108,7 +108,7 @@ namespace {
 
 /// screen_guards on a view (by value: its restrict-qualified members hold, see ParticleSpan).
 GuardScreen screen(ConstParticleView p, const NeighbourList& nl, const WallGeometry& g, const GuardLimits& lim,
-                   std::size_t i0, std::size_t i1) {
+                   std::size_t i0, std::size_t i1, const TouchingSeparations* touching) {
   // The same predicates as find_failure, in loops the compiler vectorises (no early exit, no
   // message): a healthy state, the common case, costs a few sweeps.
   int flagged = 0;
@@ -133,7 +133,18 @@ GuardScreen screen(ConstParticleView p, const NeighbourList& nl, const WallGeome
     const double right_frac = g.right && side ? (p.r[i] - g.right_distance(p.x[i], p.y[i])) / d : 0.0;
     worst = std::max(worst, std::max(floor_frac, std::max(left_frac, right_frac)));
   }
-  if (!flagged) {  // (non-finite positions would make the overlaps meaningless)
+  if (!flagged && touching && lim.max_overlap_fraction >= kOverlapLimitForTouchingScreen) {
+    const std::int32_t* __restrict ti = touching->i;
+    const std::int32_t* __restrict tj = touching->j;
+    const double* __restrict tdx = touching->dx;
+    const double* __restrict tdy = touching->dy;
+#pragma omp simd reduction(max : worst)
+    for (std::size_t h = 0; h < touching->n; ++h) {
+      const std::int32_t i = ti[h], j = tj[h];
+      const double delta = p.r[i] + p.r[j] - std::sqrt(tdx[h] * tdx[h] + tdy[h] * tdy[h]);
+      worst = std::max(worst, delta / (2 * std::min(p.r[i], p.r[j])));
+    }
+  } else if (!flagged) {  // (non-finite positions would make the overlaps meaningless)
     const std::int32_t* __restrict owner = nl.owner().data();
     const std::int32_t* __restrict partner = nl.partner().data();
     const auto k0 = static_cast<std::size_t>(nl.row_start()[i0]), k1 = static_cast<std::size_t>(nl.row_start()[i1]);
@@ -152,8 +163,8 @@ GuardScreen screen(ConstParticleView p, const NeighbourList& nl, const WallGeome
 }  // namespace
 
 GuardScreen screen_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g, const GuardLimits& lim,
-                          std::size_t i0, std::size_t i1) {
-  return screen(p.view(), nl, g, lim, i0, i1);
+                          std::size_t i0, std::size_t i1, const TouchingSeparations* touching) {
+  return screen(p.view(), nl, g, lim, i0, i1, touching);
 }
 
 void GuardScreen::merge(const GuardScreen& o) {
@@ -173,8 +184,9 @@ std::optional<NumericalFailure> decide_guards(const GuardScreen& screen, const P
 }
 
 std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
-                                             const GuardLimits& lim, long step, const std::vector<std::int32_t>& id) {
-  return decide_guards(screen_guards(p, nl, g, lim, 0, p.size()), p, nl, g, lim, step, id);
+                                             const GuardLimits& lim, long step, const std::vector<std::int32_t>& id,
+                                             const TouchingSeparations* touching) {
+  return decide_guards(screen_guards(p, nl, g, lim, 0, p.size(), touching), p, nl, g, lim, step, id);
 }
 
 }  // namespace shaker::native

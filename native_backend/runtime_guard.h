@@ -1,6 +1,7 @@
 #pragma once
 // Runtime stability guard of the native backend: NaN/Inf, excessive overlap, kinetic-energy
-// blow-up. Checked every guard_interval steps (a full scan costs about one force pass).
+// blow-up. Checked every guard_interval steps: vectorised sweeps screen the state, and only a
+// flagged one goes to the one-by-one checks that name the particle.
 
 #include <cstdint>
 #include <optional>
@@ -30,8 +31,25 @@ struct GuardScreen {
   void merge(const GuardScreen& other);
 };
 
+/// The pairs the step's force pass found overlapping (d^2 < (r_i + r_j)^2), with their separations
+/// (x_i - x_j, y_i - y_j) at the positions the guard reads. The screen's largest overlap starts at
+/// 0 and a pair apart has a negative one, so these pairs give the maximum of every listed pair's,
+/// at a tenth of the cost; the one pair they can differ by lies at d^2 = (r_i + r_j)^2 to within a
+/// rounding, with an overlap fraction of a few 1e-16, so a limit below
+/// kOverlapLimitForTouchingScreen screens the whole list instead.
+struct TouchingSeparations {
+  const std::int32_t* i = nullptr;
+  const std::int32_t* j = nullptr;
+  const double* dx = nullptr;
+  const double* dy = nullptr;
+  std::size_t n = 0;
+};
+inline constexpr double kOverlapLimitForTouchingScreen = 1e-9;
+
+/// With `touching` (may be null), the pair overlaps of particles [i0, i1) are screened over those
+/// pairs (see TouchingSeparations), else over the list's rows.
 GuardScreen screen_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g, const GuardLimits& lim,
-                          std::size_t i0, std::size_t i1);
+                          std::size_t i0, std::size_t i1, const TouchingSeparations* touching = nullptr);
 
 /// From the whole state's screen: no failure, or the one the full serial check finds (the first
 /// in the particles' order, described exactly).
@@ -42,7 +60,8 @@ std::optional<NumericalFailure> decide_guards(const GuardScreen& screen, const P
 /// screen_guards over all particles, then decide_guards. `id`: the spawn id of each slot (the
 /// arrays may be spatially re-sorted), for the failure's particle and message.
 std::optional<NumericalFailure> check_guards(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
-                                             const GuardLimits& lim, long step, const std::vector<std::int32_t>& id);
+                                             const GuardLimits& lim, long step, const std::vector<std::int32_t>& id,
+                                             const TouchingSeparations* touching = nullptr);
 
 double kinetic_energy(const ParticleArrays& p);
 

@@ -141,8 +141,9 @@ void NativeBackend::force_block(int t) {
   ForceTorque* f = p_.f.data();
   if (threads_ == 1) {
     WallLoadSum sum{loads_};
-    contacts_ = pair_forces<N, D, T, Clamp>(p_, inner_, law_.pp, dt, 0, n, {f}, touching_[0],
-                                            {inner_.history().data(), 0, INT32_MAX});
+    pair_hits_ = pair_forces<N, D, T, Clamp>(p_, inner_, law_.pp, dt, 0, n, {f}, touching_[0],
+                                             {inner_.history().data(), 0, INT32_MAX});
+    contacts_ = pair_hits_;
     contacts_ += wall_forces<N, D, T, Clamp, Record>(p_.view(), law_.pw, side_law_, g_, wc_, dt, wall_candidates_.index().data(), 0,
                                                      wall_candidates_.index().size(), sum);
     return;
@@ -222,7 +223,14 @@ void NativeBackend::end_step() {
   kick_pending_ = true;
   if (steps_ % scene_.native.guard_interval == 0) {
     apply_pending_kick();
-    if (auto f = check_guards(p_, nl_, g_, limits_, steps_, id_)) failure_ = f;
+    // On one thread the force pass's touching pairs are those of the whole state (see
+    // TouchingSeparations); the kick moved no particle since.
+    TouchingSeparations touching;
+    if (threads_ == 1) {
+      const TouchingPairs& tp = touching_[0];
+      touching = {tp.i.data(), tp.j.data(), tp.dx.data(), tp.dy.data(), static_cast<std::size_t>(pair_hits_)};
+    }
+    if (auto f = check_guards(p_, nl_, g_, limits_, steps_, id_, threads_ == 1 ? &touching : nullptr)) failure_ = f;
   }
 }
 

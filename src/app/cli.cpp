@@ -125,6 +125,8 @@ int cli_main(int argc, char** argv) {
   MachineTimeArgs mt;
   auto* mt_cmd = app.add_subcommand("machine-time", "What the finished runs cost, per experiment, and what the settle cache and shared warm-up save");
   mt_cmd->add_option("dirs", mt.dirs, "Result directories (searched for result.json)")->required()->check(CLI::ExistingDirectory);
+  mt_cmd->add_option("--jobs", mt.jobs, "CPUs for the time to answer (default: the CPUs this process may use, as for run --jobs)")
+      ->check(CLI::Range(1, 4096));
 
   StateArgs st;
   auto* st_cmd = app.add_subcommand("state", "What a state file holds (a saved bed or a checkpoint: docs/restart.md)");

@@ -52,6 +52,7 @@ int command_validate(const ValidateArgs&);
 int command_bench(const BenchArgs&);
 struct MachineTimeArgs {
   std::vector<std::string> dirs;
+  int jobs = 0;  ///< CPUs for the time to answer (0: the CPUs this process may use)
 };
 int command_machine_time(const MachineTimeArgs&);
 struct StateArgs {

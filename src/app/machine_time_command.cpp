@@ -1,5 +1,6 @@
-// shaker machine-time DIR...: what the finished runs under the directories cost, per experiment
-// and backend, and what the settle cache and the stopping rule's shared warm-up save on them.
+// shaker machine-time DIR... [--jobs N]: what the finished runs under the directories cost, per
+// experiment and backend, what the settle cache and the stopping rule's shared warm-up save on
+// them, and how long they take to answer on N CPUs (time_to_answer.h).
 
 #include <cstdio>
 #include <iostream>
@@ -8,6 +9,8 @@
 #include "app/commands.h"
 #include "backends/backend_table.h"
 #include "study/machine_time/machine_time.h"
+#include "study/machine_time/time_to_answer.h"
+#include "util/usable_cores.h"
 #include "run/progress.h"
 
 namespace shaker {
@@ -55,6 +58,11 @@ int command_machine_time(const MachineTimeArgs& a) {
                "settling, warm-up: their share, from the steps at each run's cost per step. "
                "saves: the settle cache (one settling per bed) and later rounds starting from the first round's warm-up, "
                "on a backend whose restart is exact.\n";
+  const TimeToAnswer t = time_to_answer(rows, a.jobs > 0 ? a.jobs : usable_cores());
+  std::cout << "\ntime to answer on " << t.cpus << " CPU(s), from the runs' recorded wall times, each queue costliest first: "
+            << hours(t.by_experiment_s) << " h experiment after experiment (as `shaker run experiments/suite.json` runs them), "
+            << hours(t.one_queue_s) << " h with every experiment's runs in one queue; " << hours(t.one_cpu_s)
+            << " h on one CPU. A model of the schedule over measured durations (runs that shared the cores count at their recorded time).\n";
   if (!skipped.empty()) {
     std::cout << skipped.size() << " record(s) left out (not a run record this build reads), the first: " << skipped.front() << "\n";
   }

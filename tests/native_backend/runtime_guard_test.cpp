@@ -103,3 +103,63 @@ TEST(RuntimeGuard, KineticEnergyAboveTheFactorTimesTheScaleIsStopped) {
 
 }  // namespace
 }  // namespace shaker::native
+
+namespace shaker::native {
+namespace {
+
+/// The listed pairs that overlap (d^2 < the list's (r_i + r_j)^2), as a force pass finds them.
+struct Touching {
+  std::vector<std::int32_t> i, j;
+  std::vector<double> dx, dy;
+  explicit Touching(const Bed& b) {
+    for (std::size_t k = 0; k < b.nl.partner().size(); ++k) {
+      const std::int32_t a = b.nl.owner()[k], c = b.nl.partner()[k];
+      const double x = b.p.x[a] - b.p.x[c], y = b.p.y[a] - b.p.y[c];
+      if (x * x + y * y < b.nl.touch_distance2()[k]) i.push_back(a), j.push_back(c), dx.push_back(x), dy.push_back(y);
+    }
+  }
+  TouchingSeparations view() const { return {i.data(), j.data(), dx.data(), dy.data(), i.size()}; }
+};
+
+TEST(RuntimeGuardTouchingScreen, ThePairsThatOverlapGiveTheWholeListsLargestOverlap) {
+  Bed b(12);
+  // Overlaps of 2 %, 5 % and 9 % d, and near misses 1e-6 d apart.
+  b.p.x[3] = b.p.x[2] + 2 * kR * (1 - 0.02);
+  b.p.x[6] = b.p.x[5] + 2 * kR * (1 - 0.05);
+  b.p.x[10] = b.p.x[9] + 2 * kR * (1 - 0.09);
+  b.p.x[8] = b.p.x[7] + 2 * kR * (1 + 1e-6);
+  ASSERT_TRUE(b.nl.build(b.p.x, b.p.y, b.p.r));
+  const Touching t(b);
+  ASSERT_EQ(t.i.size(), 3u);
+  const TouchingSeparations v = t.view();
+  const GuardScreen whole = screen_guards(b.p, b.nl, b.g, b.lim, 0, b.p.size());
+  const GuardScreen touching = screen_guards(b.p, b.nl, b.g, b.lim, 0, b.p.size(), &v);
+  EXPECT_NEAR(whole.worst, 0.09, 1e-9);
+  EXPECT_EQ(touching.worst, whole.worst);
+  EXPECT_EQ(touching.ke, whole.ke);
+  EXPECT_EQ(touching.flagged, whole.flagged);
+  // Above the limit the failure is found from the touching pairs too.
+  b.p.x[10] = b.p.x[9] + 2 * kR * (1 - 0.11);
+  const Touching t2(b);
+  const TouchingSeparations v2 = t2.view();
+  auto f = check_guards(b.p, b.nl, b.g, b.lim, 64, b.id, &v2);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->kind, "overlap");
+}
+
+TEST(RuntimeGuardTouchingScreen, ALimitBelowTheRoundingBoundScreensTheWholeList) {
+  Bed b(12);
+  b.p.x[3] = b.p.x[2] + 2 * kR * (1 - 1e-6);  // overlap 1e-6 d
+  ASSERT_TRUE(b.nl.build(b.p.x, b.p.y, b.p.r));
+  const TouchingSeparations none;  // a touching list that (wrongly) holds nothing: which one is read shows
+  b.lim.max_overlap_fraction = 0.1;
+  EXPECT_EQ(screen_guards(b.p, b.nl, b.g, b.lim, 0, b.p.size(), &none).worst, 0);
+  b.lim.max_overlap_fraction = kOverlapLimitForTouchingScreen / 2;
+  EXPECT_NEAR(screen_guards(b.p, b.nl, b.g, b.lim, 0, b.p.size(), &none).worst, 1e-6, 1e-9);
+  auto f = check_guards(b.p, b.nl, b.g, b.lim, 64, b.id, &none);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->kind, "overlap");
+}
+
+}  // namespace
+}  // namespace shaker::native

@@ -76,6 +76,7 @@ std::vector<MachineTimeRow> machine_time(const std::vector<std::filesystem::path
     ++row.runs;
     row.rounds += rec.rounds;
     row.machine_s += rec.machine_s;
+    row.run_s.push_back(rec.machine_s);
     row.settle_s += rec.rounds * rec.settle_step_s;
     row.warmup_s += rec.rounds * rec.warm_step_s;
     const bool first_of_bed = seen_beds.insert(rec.experiment + "/" + rec.settle_key).second;

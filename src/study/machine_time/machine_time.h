@@ -21,6 +21,7 @@ struct MachineTimeRow {
   double warmup_s = 0;          ///< of it, warm-up
   double cache_saving_s = 0;    ///< settling the points of one bed once
   double rounds_saving_s = 0;   ///< later rounds starting from the first round's warm-up
+  std::vector<double> run_s;    ///< each run's wall time, every round (s), in the records' order
 };
 
 /// Every result.json under the directories; the experiment is a record's first directory below
