@@ -18,6 +18,12 @@ double kinetic_energy(const ParticleArrays& p) {
 
 namespace {
 
+/// A pair's overlap as a fraction of the smaller diameter, from its separation (dx, dy): the one
+/// expression of the exact check and both screens, so they agree to the bit.
+inline double pair_overlap_fraction(double r_i, double r_j, double dx, double dy) {
+  return (r_i + r_j - std::sqrt(dx * dx + dy * dy)) / (2 * std::min(r_i, r_j));
+}
+
 /// The checks one by one, in order, with the particle and the message of the first that fails.
 std::optional<NumericalFailure> find_failure(const ParticleArrays& p, const NeighbourList& nl, const WallGeometry& g,
                                              const GuardLimits& lim, long step, const std::vector<std::int32_t>& id) {
@@ -70,8 +76,7 @@ std::optional<NumericalFailure> find_failure(const ParticleArrays& p, const Neig
       std::int32_t j = partner[k];
       double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
       if (dx * dx + dy * dy >= rs2[k]) continue;  // not touching: no overlap, no square root
-      double delta = p.r[i] + p.r[j] - std::sqrt(dx * dx + dy * dy);
-      double frac = delta / (2 * std::min(p.r[i], p.r[j]));
+      const double frac = pair_overlap_fraction(p.r[i], p.r[j], dx, dy);
       if (frac > worst) worst = frac, worst_i = static_cast<int>(i);
     }
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -140,9 +145,7 @@ GuardScreen screen(ConstParticleView p, const NeighbourList& nl, const WallGeome
     const double* __restrict tdy = touching->dy;
 #pragma omp simd reduction(max : worst)
     for (std::size_t h = 0; h < touching->n; ++h) {
-      const std::int32_t i = ti[h], j = tj[h];
-      const double delta = p.r[i] + p.r[j] - std::sqrt(tdx[h] * tdx[h] + tdy[h] * tdy[h]);
-      worst = std::max(worst, delta / (2 * std::min(p.r[i], p.r[j])));
+      worst = std::max(worst, pair_overlap_fraction(p.r[ti[h]], p.r[tj[h]], tdx[h], tdy[h]));
     }
   } else if (!flagged) {  // (non-finite positions would make the overlaps meaningless)
     const std::int32_t* __restrict owner = nl.owner().data();
@@ -151,9 +154,7 @@ GuardScreen screen(ConstParticleView p, const NeighbourList& nl, const WallGeome
 #pragma omp simd reduction(max : worst)
     for (std::size_t k = k0; k < k1; ++k) {
       const std::int32_t i = owner[k], j = partner[k];
-      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-      const double delta = p.r[i] + p.r[j] - std::sqrt(dx * dx + dy * dy);
-      worst = std::max(worst, delta / (2 * std::min(p.r[i], p.r[j])));
+      worst = std::max(worst, pair_overlap_fraction(p.r[i], p.r[j], p.x[i] - p.x[j], p.y[i] - p.y[j]));
     }
   }
   return {flagged != 0, worst, ke};
