@@ -45,10 +45,13 @@ struct TouchingPairs {
   std::vector<std::int32_t> entry, i, j;
   std::vector<double> dx, dy;
   std::vector<double> fx, fy, tq_i, tq_j, xi;
+  std::vector<std::int32_t> row;     ///< the rows with a touching pair, in order
+  std::vector<ForceTorque> row_sum;  ///< each one's sum of its own pairs' contributions
   void reserve(std::size_t n) {
     if (entry.size() >= n) return;
-    for (auto* v : {&entry, &i, &j}) v->resize(n);
+    for (auto* v : {&entry, &i, &j, &row}) v->resize(n);
     for (auto* v : {&dx, &dy, &fx, &fy, &tq_i, &tq_j, &xi}) v->resize(n);
+    row_sum.resize(n);
   }
 };
 
@@ -169,6 +172,54 @@ inline void touching_pair_forces(ConstParticleView p, const PairLaw& pp, double 
   }
 }
 
+#if defined(__AVX__)
+/// Pass (3) of pair_forces on one thread (every partner is the block's own), without a branch per
+/// row: a row's end is where the next touching pair has another owner, and which pair that is
+/// changes from step to step, so a branch there is mispredicted at about every other row. First
+/// each pair's share is subtracted from its partner, in pair order, while each row's own sum is
+/// carried in a register (reset by a mask at a row's first pair) and stored to that row's slot;
+/// then each row's sum is added to its owner. The same bits as accumulate_pairs: a partner j is
+/// always later than its owner i (a half list), so by the time row i ends every subtraction from
+/// i's record has been made (they come from earlier rows) and none comes after; adding the sums
+/// last adds each to the same value, and a sum's additions are the same, in the same order.
+template <bool kHistory, bool kTorque>
+inline void accumulate_pairs_unbounded(TouchingPairs& tp, std::size_t hits, double* __restrict xi,
+                                       ForceTorque* __restrict f) {
+  const std::int32_t* __restrict hit = tp.entry.data();
+  const std::int32_t* __restrict hit_i = tp.i.data();
+  const std::int32_t* __restrict hit_j = tp.j.data();
+  const double* __restrict cfx = tp.fx.data();
+  const double* __restrict cfy = tp.fy.data();
+  const double* __restrict ti = tp.tq_i.data();
+  const double* __restrict tj = tp.tq_j.data();
+  const double* __restrict xin = tp.xi.data();
+  std::int32_t* __restrict row = tp.row.data();
+  auto* __restrict row_sum = reinterpret_cast<double*>(tp.row_sum.data());
+  auto* __restrict out = reinterpret_cast<double*>(f);
+  __m256d sum = _mm256_setzero_pd();  // the row's (fx, fy, tq, -)
+  std::int32_t owner = -1;
+  std::size_t rows = 0;  // slots used, the current row's included
+  for (std::size_t h = 0; h < hits; ++h) {
+    const std::int32_t i = hit_i[h], j = hit_j[h];
+    if constexpr (kHistory) xi[hit[h]] = xin[h];
+    const bool same_row = i == owner;
+    // All ones keeps the sum, all zeros resets it to +0 (what setzero gives): an AND, exact.
+    const __m256d keep = _mm256_castsi256_pd(_mm256_set1_epi64x(-static_cast<long long>(same_row)));
+    sum = _mm256_add_pd(_mm256_and_pd(sum, keep), _mm256_set_pd(0.0, kTorque ? -ti[h] : 0.0, cfy[h], cfx[h]));
+    rows += !same_row;
+    owner = i;
+    row[rows - 1] = i;
+    _mm256_store_pd(row_sum + 4 * (rows - 1), sum);
+    double* fj = out + 4 * static_cast<std::size_t>(j);
+    _mm256_store_pd(fj, _mm256_sub_pd(_mm256_load_pd(fj), _mm256_set_pd(0.0, kTorque ? tj[h] : 0.0, cfy[h], cfx[h])));
+  }
+  for (std::size_t s = 0; s < rows; ++s) {
+    double* fi = out + 4 * static_cast<std::size_t>(row[s]);
+    _mm256_store_pd(fi, _mm256_add_pd(_mm256_load_pd(fi), _mm256_load_pd(row_sum + 4 * s)));
+  }
+}
+#endif
+
 /// Pass (3) of pair_forces: the forces of the `hits` touching pairs added in row order, the new
 /// spring elongations stored (xi[hit[h]]). A row's own forces are summed apart and added once,
 /// after its last touching pair (hit_i[hits] is the sentinel -1). With kBounded, a partner
@@ -248,7 +299,12 @@ long pair_forces(const ParticleArrays& p, const PairList& nl, const PairLaw& pp,
                                  touching_pairs.j.data(), touching_pairs.dx.data(), touching_pairs.dy.data());
   touching_pairs.i[hits] = -1;  // no row: the last touching pair ends its row
   touching_pair_forces<N, D, T, Clamp>(p.view(), pp, dt, xi, touching_pairs, hits);
-  accumulate_pairs<kHistory, kTorque, kBounded>(touching_pairs, hits, target.own_end, xi, out.f);
+#if defined(__AVX__)
+  if constexpr (!kBounded)
+    accumulate_pairs_unbounded<kHistory, kTorque>(touching_pairs, hits, xi, out.f);
+  else
+#endif
+    accumulate_pairs<kHistory, kTorque, kBounded>(touching_pairs, hits, target.own_end, xi, out.f);
   return static_cast<long>(hits);
 }
 

@@ -1,5 +1,6 @@
 #include "native_backend/inner_pair_list.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "native_backend/force_pass.h"
@@ -53,6 +54,14 @@ void InnerPairList::make(NeighbourList& nl, const ParticleArrays& p) {
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] += start_[i];
   x_ref_.assign(p.x.begin(), p.x.end());
   y_ref_.assign(p.y.begin(), p.y.end());
+  const double* xr = nl.x_ref();
+  const double* yr = nl.y_ref();
+  double offset2 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x_ref_[i] - xr[i], dy = y_ref_[i] - yr[i];
+    offset2 = std::max(offset2, dx * dx + dy * dy);
+  }
+  max_offset2_ = std::isfinite(offset2) ? offset2 : INFINITY;
   built_ = true, moved_ = false;
   built_for_ = nl.rebuilds();
   ++remakes_;

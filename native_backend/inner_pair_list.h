@@ -13,6 +13,7 @@
 // out is not touching when the list is made, so its spring is dropped then (* 0, exactly as the
 // touch test drops it; idempotent on a spring already dropped).
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -52,6 +53,14 @@ class InnerPairList {
   const double* y_ref() const { return y_ref_.data(); }
   /// A hair below (skin/2)^2: a pair left out by a rounding at exactly the cut is still caught.
   double remake_threshold2() const { return 0.25 * 0.999 * skin_ * skin_; }
+  /// Whether, while no particle has moved past the remake threshold since the list was made, none
+  /// can have moved past sqrt(limit2) since the neighbour list was built: the triangle inequality,
+  /// |x - x_nl| <= |x - x_ref| + |x_ref - x_nl|, with the largest second term, taken when made,
+  /// and a margin far above the rounding of the squared distances. Then the kick-drift sweep
+  /// need not test the neighbour list's move.
+  bool bounds_outer_move(double limit2) const {
+    return built_ && std::sqrt(remake_threshold2()) + std::sqrt(max_offset2_) < (1 - 1e-6) * std::sqrt(limit2);
+  }
   long remakes() const { return remakes_; }
 
   // The neighbour list's interface, for the force pass.
@@ -74,6 +83,7 @@ class InnerPairList {
   std::vector<double> cut2_;  ///< (r_i + r_j + skin)^2 of the neighbour list's entries
   long cut_for_ = -1;         ///< the list's rebuild count cut2_ was made for
   std::vector<double> dx_, dy_;  ///< scratch of make
+  double max_offset2_ = INFINITY;  ///< the largest squared distance of x_ref from the neighbour list's reference
 };
 
 }  // namespace shaker::native

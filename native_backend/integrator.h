@@ -16,8 +16,9 @@ namespace shaker::native {
 /// order as two separate passes, so the same bits. Returns bit 0 set when some particle has moved
 /// more than sqrt(limit2) from its position at the last neighbour-list build (xr, yr), bit 1 when
 /// one has moved more than sqrt(inner_limit2) from its position when the inner pair list was made
-/// (xs, ys).
-template <bool kPendingKick, bool kSpin>
+/// (xs, ys). Without kOuterTest the first test is not made (bit 0 never set): for a caller that
+/// knows no particle can have moved that far (see InnerPairList::bounds_outer_move).
+template <bool kPendingKick, bool kSpin, bool kOuterTest = true>
 inline int kick_drift(std::size_t i0, std::size_t i1, double h, double dt, ParticleView p, double g,
                       const double* __restrict xr, const double* __restrict yr, double limit2,
                       const double* __restrict xs, const double* __restrict ys, double inner_limit2) {
@@ -35,12 +36,26 @@ inline int kick_drift(std::size_t i0, std::size_t i1, double h, double dt, Parti
     p.f[i] = ForceTorque{0, -g * p.m[i], 0, 0};
     p.x[i] += dt * p.vx[i];
     p.y[i] += dt * p.vy[i];
-    const double dx = p.x[i] - xr[i], dy = p.y[i] - yr[i];
-    moved |= dx * dx + dy * dy > limit2;
+    if constexpr (kOuterTest) {
+      const double dx = p.x[i] - xr[i], dy = p.y[i] - yr[i];
+      moved |= dx * dx + dy * dy > limit2;
+    }
     const double sx = p.x[i] - xs[i], sy = p.y[i] - ys[i];
     moved_inner |= sx * sx + sy * sy > inner_limit2;
   }
   return (moved != 0 ? 1 : 0) | (moved_inner != 0 ? 2 : 0);
+}
+
+/// Whether some particle of [i0, i1) is more than sqrt(limit2) from (xr, yr): kick_drift's first
+/// test, the same expression, alone.
+inline bool moved_past(std::size_t i0, std::size_t i1, const double* __restrict x, const double* __restrict y,
+                       const double* __restrict xr, const double* __restrict yr, double limit2) {
+  int moved = 0;
+  for (std::size_t i = i0; i < i1; ++i) {
+    const double dx = x[i] - xr[i], dy = y[i] - yr[i];
+    moved |= dx * dx + dy * dy > limit2;
+  }
+  return moved != 0;
 }
 
 /// v += (h/m) F.

@@ -111,6 +111,10 @@ std::optional<NumericalFailure> find_failure(const ParticleArrays& p, const Neig
 
 namespace {
 
+/// std::max by value: std::max returns a reference, and a select between references to temporaries
+/// is a load from a stack slot that GCC (12) does not vectorise.
+inline double larger(double a, double b) { return a < b ? b : a; }
+
 /// screen_guards on a view (by value: its restrict-qualified members hold, see ParticleSpan).
 GuardScreen screen(ConstParticleView p, const NeighbourList& nl, const WallGeometry& g, const GuardLimits& lim,
                    std::size_t i0, std::size_t i1, const TouchingSeparations* touching) {
@@ -121,22 +125,27 @@ GuardScreen screen(ConstParticleView p, const NeighbourList& nl, const WallGeome
   const double big = std::numeric_limits<double>::max();
   // The kinetic energy in vector lanes: summed in another order than kinetic_energy(), so only a
   // screen; find_failure decides with the serial sum.
+  // Every operation runs in every lane and a select picks (a division under a condition is control
+  // flow that GCC, with trapping math, the default, keeps scalar).
+  const bool has_floor = g.floor, has_left = g.left, has_right = g.right;
 #pragma omp simd reduction(| : flagged) reduction(max : worst) reduction(+ : ke)
   for (std::size_t i = i0; i < i1; ++i) {
-    ke += 0.5 * p.m[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + (p.inv_I[i] > 0 ? 0.5 * p.w[i] * p.w[i] / p.inv_I[i] : 0.0);
+    const double inv_I = p.inv_I[i], r = p.r[i], x = p.x[i], y = p.y[i];
+    const double spin_ke = 0.5 * p.w[i] * p.w[i] / (inv_I > 0 ? inv_I : 1.0);
+    ke += 0.5 * p.m[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) + (inv_I > 0 ? spin_ke : 0.0);
     // |v| <= max is false for NaN and infinities: std::isfinite, in a form that vectorises.
-    const bool finite = std::abs(p.x[i]) <= big && std::abs(p.y[i]) <= big && std::abs(p.vx[i]) <= big &&
-                        std::abs(p.vy[i]) <= big && std::abs(p.w[i]) <= big;
-    const bool out = (g.left && g.left_distance(p.x[i], p.y[i]) < -p.r[i]) ||
-                     (g.right && g.right_distance(p.x[i], p.y[i]) < -p.r[i]) || (g.floor && p.y[i] < g.y_floor - p.r[i]);
-    const bool fast = std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) * lim.dt > 0.25 * 2 * p.r[i];
-    flagged |= static_cast<int>(!finite || out || fast);
-    const double d = 2 * p.r[i];
-    const double floor_frac = g.floor ? (p.r[i] - (p.y[i] - g.y_floor)) / d : 0.0;
-    const bool side = p.y[i] <= g.top;
-    const double left_frac = g.left && side ? (p.r[i] - g.left_distance(p.x[i], p.y[i])) / d : 0.0;
-    const double right_frac = g.right && side ? (p.r[i] - g.right_distance(p.x[i], p.y[i])) / d : 0.0;
-    worst = std::max(worst, std::max(floor_frac, std::max(left_frac, right_frac)));
+    const bool finite = (std::abs(x) <= big) & (std::abs(y) <= big) & (std::abs(p.vx[i]) <= big) &
+                        (std::abs(p.vy[i]) <= big) & (std::abs(p.w[i]) <= big);
+    const double s_left = g.left_distance(x, y), s_right = g.right_distance(x, y);
+    const bool out = (has_left & (s_left < -r)) | (has_right & (s_right < -r)) | (has_floor & (y < g.y_floor - r));
+    const bool fast = std::sqrt(p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]) * lim.dt > 0.25 * 2 * r;
+    flagged |= static_cast<int>(!finite | out | fast);
+    const double d = 2 * r;
+    const double floor_frac = (r - (y - g.y_floor)) / d, left_frac = (r - s_left) / d, right_frac = (r - s_right) / d;
+    const bool side = y <= g.top;
+    const double wall_frac = larger(has_floor ? floor_frac : 0.0,
+                                    larger(has_left & side ? left_frac : 0.0, has_right & side ? right_frac : 0.0));
+    worst = larger(worst, wall_frac);
   }
   if (!flagged && touching && lim.max_overlap_fraction >= kOverlapLimitForTouchingScreen) {
     const std::int32_t* __restrict ti = touching->i;

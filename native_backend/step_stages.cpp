@@ -52,10 +52,17 @@ bool NativeBackend::first_half(std::size_t i0, std::size_t i1, bool pending) {
   const double* xs = inner ? inner_.x_ref() : xr;
   const double* ys = inner ? inner_.y_ref() : yr;
   const double lim_inner2 = inner ? inner_.remake_threshold2() : INFINITY;
-  const int moved = rotation_ ? (pending ? kick_drift<true, true>(i0, i1, h, dt, p, g, xr, yr, lim2, xs, ys, lim_inner2)
-                                         : kick_drift<false, true>(i0, i1, h, dt, p, g, xr, yr, lim2, xs, ys, lim_inner2))
-                              : (pending ? kick_drift<true, false>(i0, i1, h, dt, p, g, xr, yr, lim2, xs, ys, lim_inner2)
-                                         : kick_drift<false, false>(i0, i1, h, dt, p, g, xr, yr, lim2, xs, ys, lim_inner2));
+  // Far from the neighbour list's rebuild, the inner list's test bounds the outer one (see
+  // bounds_outer_move): the sweep makes only the inner test, and when that fires (a remake, about
+  // one step in fifteen on the baseline) the outer test is made on its own, the same expression.
+  const bool outer = !(inner && inner_.bounds_outer_move(lim2));
+  const auto sweep = [&]<bool kPending, bool kSpin>() {
+    return outer ? kick_drift<kPending, kSpin, true>(i0, i1, h, dt, p, g, xr, yr, lim2, xs, ys, lim_inner2)
+                 : kick_drift<kPending, kSpin, false>(i0, i1, h, dt, p, g, xr, yr, lim2, xs, ys, lim_inner2);
+  };
+  int moved = rotation_ ? (pending ? sweep.template operator()<true, true>() : sweep.template operator()<false, true>())
+                        : (pending ? sweep.template operator()<true, false>() : sweep.template operator()<false, false>());
+  if (!outer && (moved & 2) && moved_past(i0, i1, p.x, p.y, xr, yr, lim2)) moved |= 1;
   if (moved & 2) inner_.moved();
   return (moved & 1) != 0;
 }

@@ -37,15 +37,26 @@ struct WallContacts {
   std::vector<double> ft[3];
 };
 
-/// Wall loads summed as the contacts come (one thread: in candidate order).
-struct WallLoadSum {
-  WallLoads& loads;
+/// Wall loads summed as the contacts come (one thread: in candidate order), in a copy of its own
+/// that goes to `out` when the pass ends: the sums are the same, and a local copy is one the
+/// compiler may keep in registers (stores to the wall springs cannot alias it), where a sum in the
+/// backend's record is a chain of loads and stores through memory, a few cycles a contact.
+class WallLoadSum {
+ public:
+  explicit WallLoadSum(WallLoads& out) : out_(out), sum_(out) {}
+  WallLoadSum(const WallLoadSum&) = delete;
+  WallLoadSum& operator=(const WallLoadSum&) = delete;
+  ~WallLoadSum() { out_ = sum_; }
   void add(int wall, double fx, double fy, bool onset) {
-    WallLoad& l = loads.wall[wall];
+    WallLoad& l = sum_.wall[wall];
     l.fx += fx, l.fy += fy;
     ++l.contacts;
     l.onsets += onset;
   }
+
+ private:
+  WallLoads& out_;
+  WallLoads sum_;
 };
 
 /// One thread's wall contacts in candidate order, summed after the force pass in thread order:

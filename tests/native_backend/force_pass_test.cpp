@@ -1,7 +1,9 @@
 // The touch test of the pair pass (AVX-512 when the build has it: gathers or, when eight entries
 // span fewer than eight rows, a masked load and a permute; else a scalar loop) against a plain
 // loop over the entries: the same touching entries in the same order, separated springs dropped.
+// The accumulation of the touching pairs' forces against a plain loop over rows: the same bits.
 
+#include <algorithm>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -65,6 +67,66 @@ TEST(NativeTouchTest, CompactsExactlyTheOverlappingEntriesAndDropsSeparatedSprin
     for (std::int32_t k = k0; k < m; ++k) EXPECT_EQ(got_xi[static_cast<std::size_t>(k)], want_xi[static_cast<std::size_t>(k)]) << k;
   }
 }
+
+
+#if defined(__AVX__)
+TEST(NativePairAccumulation, WithoutABranchPerRowAddsTheBitsOfARowByRowLoop) {
+  // Touching pairs of a half list in row order (partner later than owner): rows of one to four
+  // pairs, rows without any, partners shared by several rows, springs to store.
+  Rng rng(5);
+  const int n = 400;
+  TouchingPairs tp;
+  std::vector<std::int32_t> owners, partners;
+  for (std::int32_t i = 0; i + 1 < n; ++i) {
+    if (rng.uniform(0, 1) < 0.3) continue;
+    const int pairs = 1 + static_cast<int>(rng.uniform(0, 4));
+    for (int q = 0; q < pairs; ++q)
+      owners.push_back(i), partners.push_back(std::min(n - 1, i + 1 + static_cast<std::int32_t>(rng.uniform(0, 30))));
+  }
+  const std::size_t hits = owners.size();
+  ASSERT_GT(hits, 300u);
+  tp.reserve(hits + 8);
+  for (std::size_t h = 0; h < hits; ++h) {
+    tp.entry[h] = static_cast<std::int32_t>(h), tp.i[h] = owners[h], tp.j[h] = partners[h];
+    tp.fx[h] = rng.uniform(-1, 1), tp.fy[h] = rng.uniform(-1, 1);
+    tp.tq_i[h] = rng.uniform(-1e-3, 1e-3), tp.tq_j[h] = rng.uniform(-1e-3, 1e-3), tp.xi[h] = rng.uniform(-1e-6, 1e-6);
+  }
+  tp.i[hits] = -1;  // the sentinel pair_forces sets
+  std::vector<ForceTorque> start(n);
+  for (auto& f : start) f = ForceTorque{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1e-3, 1e-3), 0};
+
+  // The reference: each row's own sum from zero, its partners' shares subtracted as they come,
+  // the sum added to the owner at the row's end.
+  std::vector<ForceTorque> want = start;
+  std::vector<double> want_xi(hits);
+  for (std::size_t h = 0; h < hits;) {
+    const auto i = static_cast<std::size_t>(owners[h]);
+    double sx = 0, sy = 0, st = 0;
+    for (; h < hits && static_cast<std::size_t>(owners[h]) == i; ++h) {
+      const auto j = static_cast<std::size_t>(partners[h]);
+      sx += tp.fx[h], sy += tp.fy[h], st += -tp.tq_i[h];
+      want[j].x -= tp.fx[h], want[j].y -= tp.fy[h], want[j].t -= tp.tq_j[h];
+      want_xi[h] = tp.xi[h];
+    }
+    want[i].x += sx, want[i].y += sy, want[i].t += st;
+  }
+
+  std::vector<ForceTorque> got = start, got_bounded = start;
+  std::vector<double> got_xi(hits, 0.0), got_bounded_xi(hits, 0.0);
+  accumulate_pairs_unbounded<true, true>(tp, hits, got_xi.data(), got.data());
+  accumulate_pairs<true, true, true>(tp, hits, n, got_bounded_xi.data(), got_bounded.data());
+  for (int i = 0; i < n; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    EXPECT_EQ(got[u].x, want[u].x) << i;
+    EXPECT_EQ(got[u].y, want[u].y) << i;
+    EXPECT_EQ(got[u].t, want[u].t) << i;
+    EXPECT_EQ(got_bounded[u].x, want[u].x) << i;
+    EXPECT_EQ(got_bounded[u].t, want[u].t) << i;
+  }
+  EXPECT_EQ(got_xi, want_xi);
+  EXPECT_EQ(got_bounded_xi, want_xi);
+}
+#endif
 
 }  // namespace
 }  // namespace shaker::native

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "native_backend/inner_pair_list.h"
+#include "native_backend/integrator.h"
 #include "native_backend/neighbour_list.h"
 #include "native_backend/particle_arrays.h"
 #include "scene/packing.h"
@@ -95,6 +96,36 @@ TEST(InnerPairList, AMoveOfHalfTheInnerSkinCallsForANewList) {
   inner.make(nl, p);
   EXPECT_EQ(inner.pair_count(), 0u);
   EXPECT_EQ(nl.history()[0], 0.0);
+}
+
+
+TEST(InnerPairList, BoundsTheNeighbourListsMoveByTheLargestOffsetWhenMade) {
+  // The inner list made when one particle has moved 0.3 of the skin from the neighbour list's
+  // reference: its move test then bounds every move from that reference by 0.3 + 0.05 skins (the
+  // remake threshold is half the inner skin, a tenth of the skin here).
+  const std::size_t n = 200;
+  ParticleArrays p;
+  p.resize(n);
+  for (std::size_t i = 0; i < n; ++i) p.x[i] = 3e-3 * static_cast<double>(i % 20), p.y[i] = 3e-3 * static_cast<double>(i / 20), p.r[i] = 5e-4;
+  const double skin = 2e-4;
+  NeighbourList nl(skin, true);
+  ASSERT_TRUE(nl.build(p.x, p.y, p.r));
+  InnerPairList inner(0.1 * skin);
+  EXPECT_FALSE(inner.bounds_outer_move(INFINITY)) << "no list made: nothing is bounded";
+  p.x[17] += 0.3 * skin;
+  inner.make(nl, p);
+  const double bound = 0.3 * skin + std::sqrt(inner.remake_threshold2());
+  EXPECT_TRUE(inner.bounds_outer_move(std::pow(1.001 * bound, 2)));
+  EXPECT_FALSE(inner.bounds_outer_move(std::pow(0.999 * bound, 2)));
+  EXPECT_FALSE(inner.bounds_outer_move(std::pow(0.2 * skin, 2))) << "a limit below the offset itself";
+
+  // The kick-drift sweep's outer test, alone: the same strict comparison.
+  const double* xr = nl.x_ref();
+  const double* yr = nl.y_ref();
+  const double moved2 = std::pow(p.x[17] - xr[17], 2);
+  EXPECT_TRUE(moved_past(0, n, p.x.data(), p.y.data(), xr, yr, std::nextafter(moved2, 0.0)));
+  EXPECT_FALSE(moved_past(0, n, p.x.data(), p.y.data(), xr, yr, moved2));
+  EXPECT_FALSE(moved_past(0, 17, p.x.data(), p.y.data(), xr, yr, 0.0)) << "only particle 17 moved";
 }
 
 }  // namespace
