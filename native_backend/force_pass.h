@@ -185,14 +185,17 @@ inline void touching_pair_forces(ConstParticleView p, const PairLaw& pp, double 
 template <bool kHistory, bool kTorque>
 inline void accumulate_pairs_unbounded(TouchingPairs& tp, std::size_t hits, double* __restrict xi,
                                        ForceTorque* __restrict f) {
-  const std::int32_t* __restrict hit = tp.entry.data();
+  if constexpr (kHistory) {  // the new springs, in a loop of their own: fewer live pointers below
+    const std::int32_t* __restrict hit = tp.entry.data();
+    const double* __restrict xin = tp.xi.data();
+    for (std::size_t h = 0; h < hits; ++h) xi[hit[h]] = xin[h];
+  }
   const std::int32_t* __restrict hit_i = tp.i.data();
   const std::int32_t* __restrict hit_j = tp.j.data();
   const double* __restrict cfx = tp.fx.data();
   const double* __restrict cfy = tp.fy.data();
   const double* __restrict ti = tp.tq_i.data();
   const double* __restrict tj = tp.tq_j.data();
-  const double* __restrict xin = tp.xi.data();
   std::int32_t* __restrict row = tp.row.data();
   auto* __restrict row_sum = reinterpret_cast<double*>(tp.row_sum.data());
   auto* __restrict out = reinterpret_cast<double*>(f);
@@ -201,17 +204,19 @@ inline void accumulate_pairs_unbounded(TouchingPairs& tp, std::size_t hits, doub
   std::size_t rows = 0;  // slots used, the current row's included
   for (std::size_t h = 0; h < hits; ++h) {
     const std::int32_t i = hit_i[h], j = hit_j[h];
-    if constexpr (kHistory) xi[hit[h]] = xin[h];
     const bool same_row = i == owner;
     // All ones keeps the sum, all zeros resets it to +0 (what setzero gives): an AND, exact.
     const __m256d keep = _mm256_castsi256_pd(_mm256_set1_epi64x(-static_cast<long long>(same_row)));
-    sum = _mm256_add_pd(_mm256_and_pd(sum, keep), _mm256_set_pd(0.0, kTorque ? -ti[h] : 0.0, cfy[h], cfx[h]));
+    const __m128d force = _mm_loadh_pd(_mm_load_sd(cfx + h), cfy + h);  // (fx, fy), for both partners
+    const __m256d on_i = _mm256_insertf128_pd(_mm256_castpd128_pd256(force), _mm_set_sd(kTorque ? -ti[h] : 0.0), 1);
+    const __m256d on_j = _mm256_insertf128_pd(_mm256_castpd128_pd256(force), _mm_set_sd(kTorque ? tj[h] : 0.0), 1);
+    sum = _mm256_add_pd(_mm256_and_pd(sum, keep), on_i);
     rows += !same_row;
     owner = i;
     row[rows - 1] = i;
     _mm256_store_pd(row_sum + 4 * (rows - 1), sum);
     double* fj = out + 4 * static_cast<std::size_t>(j);
-    _mm256_store_pd(fj, _mm256_sub_pd(_mm256_load_pd(fj), _mm256_set_pd(0.0, kTorque ? tj[h] : 0.0, cfy[h], cfx[h])));
+    _mm256_store_pd(fj, _mm256_sub_pd(_mm256_load_pd(fj), on_j));
   }
   for (std::size_t s = 0; s < rows; ++s) {
     double* fi = out + 4 * static_cast<std::size_t>(row[s]);
@@ -370,37 +375,29 @@ long wall_forces(ParticleView p, const PairLaw& floor_law, const PairLaw& side_l
     const double s_left = g.left_distance(p.x[i], p.y[i]), s_right = g.right_distance(p.x[i], p.y[i]);
     const bool near_left = g.left && below_top && s_left < p.r[i];
     const bool near_right = g.right && below_top && s_right < p.r[i];
-    if (near_floor | near_left | near_right) {
-      for (int wall = 0; wall < 3; ++wall) {
-        double nx, ny, delta;
-        if (wall == 0) {
-          if (!near_floor) continue;
-          nx = 0, ny = 1, delta = p.r[i] - (p.y[i] - g.y_floor);
-        } else if (wall == 1) {
-          if (!near_left) continue;
-          nx = g.cos_l, ny = g.sin_l, delta = p.r[i] - s_left;
-        } else {
-          if (!near_right) continue;
-          nx = -g.cos_r, ny = g.sin_r, delta = p.r[i] - s_right;
-        }
-        now |= static_cast<std::uint8_t>(1u << wall);
-        const PairLaw& pw = wall == 0 ? floor_law : side_law;
-        const double dvx = p.vx[i], dvy = p.vy[i] - g.v_wall;
-        const double vn = dvx * nx + dvy * ny;
-        const double fn = normal_force<N, D, Clamp>(delta, -vn, pw);
-        double ft = 0;
-        if constexpr (kTorque) {
-          const double ut = -dvx * ny + dvy * nx - p.w[i] * p.r[i];
-          double unused = 0;
-          ft = TangentialKernel<T>::force(ut, fn, delta, dt, kHistory ? wc.xi[wall][i] : unused, pw);
-        }
-        const double cfx = fn * nx - ft * ny, cfy = fn * ny + ft * nx;
-        p.f[i].x += cfx, p.f[i].y += cfy;
-        if constexpr (kTorque) p.f[i].t -= p.r[i] * ft;
-        if (!wc.ft[wall].empty()) wc.ft[wall][i] = ft;  // for frames only
-        if constexpr (Record) loads.add(wall, cfx, cfy, !(wc.touching[i] & (1u << wall)));
+    // One contact with wall W (inward normal (nx, ny), overlap delta): W a constant, so the wall's
+    // load sums are named, not indexed, and the compiler keeps them in registers.
+    const auto contact = [&]<int W>(double nx, double ny, double delta) {
+      now |= static_cast<std::uint8_t>(1u << W);
+      const PairLaw& pw = W == 0 ? floor_law : side_law;
+      const double dvx = p.vx[i], dvy = p.vy[i] - g.v_wall;
+      const double vn = dvx * nx + dvy * ny;
+      const double fn = normal_force<N, D, Clamp>(delta, -vn, pw);
+      double ft = 0;
+      if constexpr (kTorque) {
+        const double ut = -dvx * ny + dvy * nx - p.w[i] * p.r[i];
+        double unused = 0;
+        ft = TangentialKernel<T>::force(ut, fn, delta, dt, kHistory ? wc.xi[W][i] : unused, pw);
       }
-    }
+      const double cfx = fn * nx - ft * ny, cfy = fn * ny + ft * nx;
+      p.f[i].x += cfx, p.f[i].y += cfy;
+      if constexpr (kTorque) p.f[i].t -= p.r[i] * ft;
+      if (!wc.ft[W].empty()) wc.ft[W][i] = ft;  // for frames only
+      if constexpr (Record) loads.template add<W>(cfx, cfy, !(wc.touching[i] & (1u << W)));
+    };
+    if (near_floor) contact.template operator()<0>(0, 1, p.r[i] - (p.y[i] - g.y_floor));
+    if (near_left) contact.template operator()<1>(g.cos_l, g.sin_l, p.r[i] - s_left);
+    if (near_right) contact.template operator()<2>(-g.cos_r, g.sin_r, p.r[i] - s_right);
     if constexpr (kHistory) {
       // Separated from a wall: its spring is dropped.
       for (int wall = 0; wall < 3; ++wall)

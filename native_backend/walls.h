@@ -53,6 +53,10 @@ class WallLoadSum {
     ++l.contacts;
     l.onsets += onset;
   }
+  template <int W>
+  void add(double fx, double fy, bool onset) {
+    add(W, fx, fy, onset);
+  }
 
  private:
   WallLoads& out_;
@@ -65,8 +69,9 @@ struct WallLoadLog {
   std::vector<std::uint8_t> wall, onset;
   std::vector<double> fx, fy;
   void clear() { wall.clear(), onset.clear(), fx.clear(), fy.clear(); }
-  void add(int w, double cfx, double cfy, bool on) {
-    wall.push_back(static_cast<std::uint8_t>(w)), onset.push_back(on), fx.push_back(cfx), fy.push_back(cfy);
+  template <int W>
+  void add(double cfx, double cfy, bool on) {
+    wall.push_back(static_cast<std::uint8_t>(W)), onset.push_back(on), fx.push_back(cfx), fy.push_back(cfy);
   }
   void add_to(WallLoads& loads) const {
     WallLoadSum sum{loads};
