@@ -1,6 +1,8 @@
 #include "app/commands.h"
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -75,19 +77,17 @@ bool finished(const std::filesystem::path& dir, const nlohmann::json& spec) {
 
 }  // namespace
 
-int command_run(const RunArgs& a) {
-  if (is_suite(load_json_file(a.spec))) return command_run_suite(a);
-  if (!a.tier.empty() || !a.only.empty() || a.no_report)
-    throw SpecError(!a.tier.empty() ? "--tier" : !a.only.empty() ? "--only" : "--no-report",
-                    "only for a suite of experiments (a file with an \"experiments\" list), not for " + a.spec);
+PlannedRun plan_run(const RunArgs& a) {
+  PlannedRun plan;
+  plan.args = a;
   nlohmann::json spec = load_spec(a.spec, a.sets);
   if (a.seed) {
     spec.erase("seeds");
     spec["seed"] = *a.seed;
   }
-  const bool sweep = is_sweep(spec);
-  std::vector<SweepPoint> points = expand_sweep(spec, a.backend);
-  if (points.empty()) throw SpecError("--backend", "no point of the sweep uses backend \"" + a.backend + "\"");
+  plan.sweep = is_sweep(spec);
+  plan.points = expand_sweep(spec, a.backend);
+  if (plan.points.empty()) throw SpecError("--backend", "no point of the sweep uses backend \"" + a.backend + "\"");
   if (!a.shard.empty()) {
     // The whole text must be K/N: sscanf alone would take "0/2x" and "1/2/3".
     int k = -1, n = 0, used = 0;
@@ -95,43 +95,66 @@ int command_run(const RunArgs& a) {
         a.shard.find_first_not_of("0123456789/") != std::string::npos || n < 1 || k < 0 || k >= n)
       throw SpecError("--shard", "expected K/N with 0 <= K < N, got \"" + quoted_excerpt(a.shard) + "\"");
     std::vector<SweepPoint> mine;
-    for (auto& p : points)
+    for (auto& p : plan.points)
       if (p.index % n == k) mine.push_back(p);
-    points.swap(mine);
+    plan.points.swap(mine);
   }
   // Validate every point before running any: bad input writes nothing.
-  std::vector<Scene> scenes;
-  for (const auto& p : points) scenes.push_back(prepare_scene(p, sweep, a.allow_unstable));
-  if (a.dry_run) {
-    for (const auto& p : points) std::cout << p.id << "\t" << p.values.dump() << "\n";
-    std::cout << points.size() << " point(s)\n";
-    return kExitOk;
+  for (const auto& p : plan.points) plan.scenes.push_back(prepare_scene(p, plan.sweep, a.allow_unstable));
+  // A point's cost for the queue's order: the backend's reference speed x particles x cycles.
+  for (const Scene& s : plan.scenes) {
+    const double cycles = s.vibration.active() ? s.run.warmup_cycles + (s.run.until.active() ? s.run.until.max_cycles : s.run.measure_cycles) : 1;
+    plan.cost.push_back(find_backend(s.backend, "/backend").reference_ns_per_particle_step * s.particles.count * cycles);
   }
+  return plan;
+}
 
-  const std::filesystem::path out = a.out;
-  check_out_dir(out);
+int run_planned(const std::vector<PlannedRun>& runs, int jobs_given, bool quiet,
+                const std::function<void(std::size_t, double)>& run_done) {
+  for (const PlannedRun& r : runs) check_out_dir(r.args.out);
+  // Every point of every run, the costliest first (Box2D before native, larger beds and longer
+  // runs first), so that with several jobs the last point to finish is a short one: the wall time
+  // shrinks and no number changes (every point is independent). Equal costs keep the runs' order.
+  struct Item {
+    std::size_t run, point;
+  };
+  std::vector<Item> queue;
+  std::size_t sweep_points = 0;
+  bool any_sweep = false;
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    for (std::size_t i = 0; i < runs[r].points.size(); ++i) queue.push_back({r, i});
+    if (runs[r].sweep) sweep_points += runs[r].points.size(), any_sweep = true;
+  }
+  std::stable_sort(queue.begin(), queue.end(),
+                   [&](const Item& x, const Item& y) { return runs[x.run].cost[x.point] > runs[y.run].cost[y.point]; });
+  // Points in parallel on the cores this process may use (a Slurm task's CPUs, the affinity mask);
+  // a single scene alone runs on one.
+  int jobs = jobs_given > 0 ? jobs_given : usable_cores();
+  if (!any_sweep) jobs = 1;
+  jobs = std::min<int>(jobs, static_cast<int>(queue.size()));
   std::atomic<int> worst{kExitOk};
   std::mutex print;
-  // Points in parallel on the cores this process may use (a Slurm task's CPUs, the affinity mask).
-  int jobs = a.jobs > 0 ? a.jobs : usable_cores();
-  if (!sweep) jobs = 1;
-  jobs = std::min<int>(jobs, static_cast<int>(points.size()));
-  SweepProgress sweep_progress(sweep ? points.size() : 0, a.quiet);
-  // The costliest points first (Box2D before native, larger beds and longer runs first), so that
-  // with several jobs the last point to finish is a short one: the sweep's wall time shrinks and
-  // no number changes (every point is independent).
-  std::vector<std::size_t> order(points.size());
-  std::vector<double> cost(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const Scene& s = scenes[i];
-    const double cycles = s.vibration.active() ? s.run.warmup_cycles + (s.run.until.active() ? s.run.until.max_cycles : s.run.measure_cycles) : 1;
-    cost[i] = find_backend(s.backend, "/backend").reference_ns_per_particle_step * s.particles.count * cycles;
-    order[i] = i;
-  }
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return cost[x] > cost[y]; });
-  run_jobs(points.size(), jobs, [&](std::size_t k) {
-    const std::size_t i = order[k];
-    const SweepPoint& p = points[i];
+  SweepProgress sweep_progress(sweep_points, quiet);
+  // Each run's span: from its first point's start to its last point's end.
+  using Clock = std::chrono::steady_clock;
+  std::vector<std::size_t> left(runs.size());
+  std::vector<Clock::time_point> first_start(runs.size(), Clock::time_point::max());
+  for (std::size_t r = 0; r < runs.size(); ++r) left[r] = runs[r].points.size();
+  const auto point_done = [&](std::size_t r) {
+    std::lock_guard<std::mutex> lock(print);
+    if (--left[r] == 0 && run_done) run_done(r, std::chrono::duration<double>(Clock::now() - first_start[r]).count());
+  };
+  run_jobs(queue.size(), jobs, [&](std::size_t k) {
+    const PlannedRun& run = runs[queue[k].run];
+    const RunArgs& a = run.args;
+    const bool sweep = run.sweep;
+    const std::size_t i = queue[k].point;
+    const SweepPoint& p = run.points[i];
+    const std::filesystem::path out = a.out;
+    {
+      std::lock_guard<std::mutex> lock(print);
+      first_start[queue[k].run] = std::min(first_start[queue[k].run], Clock::now());
+    }
     RunOptions opt;
     opt.threads = a.threads;
     opt.quiet = a.quiet || jobs > 1;
@@ -142,27 +165,31 @@ int command_run(const RunArgs& a) {
     opt.save_final = a.save_state.find("final") != std::string::npos;
     if (sweep && !a.no_settle_cache) opt.settle_cache = out / ".settle-cache";
     if (sweep && finished(opt.out_dir, p.spec)) {
-      std::lock_guard<std::mutex> lock(print);
-      if (!a.quiet) std::cerr << "skip " << p.id << " (finished)\n";
+      {
+        std::lock_guard<std::mutex> lock(print);
+        if (!a.quiet) std::cerr << "skip " << p.id << " (finished)\n";
+      }
       sweep_progress.finished(true);
-      return;
+      return point_done(queue[k].run);
     }
     // Another process running this point (a second process on the same shard) keeps it.
     PointLock claim(opt.out_dir);
     if (sweep && !claim.held()) {
-      std::lock_guard<std::mutex> lock(print);
-      if (!a.quiet) std::cerr << "skip " << p.id << " (running in process " << claim.holder() << ")\n";
+      {
+        std::lock_guard<std::mutex> lock(print);
+        if (!a.quiet) std::cerr << "skip " << p.id << " (running in process " << claim.holder() << ")\n";
+      }
       sweep_progress.finished(true);
-      return;
+      return point_done(queue[k].run);
     }
     sweep_progress.started();
-    const BackendEntry& entry = find_backend(scenes[i].backend, "/backend");
+    const BackendEntry& entry = find_backend(run.scenes[i].backend, "/backend");
     if (!a.quiet) {
-      for (const auto& w : plausibility_warnings(scenes[i])) {
+      for (const auto& w : plausibility_warnings(run.scenes[i])) {
         std::lock_guard<std::mutex> lock(print);
         std::cerr << "warning: " << (sweep ? p.id + ": " : "") << w.field << ": " << w.message << "\n";
       }
-      auto ignored = entry.ignored_fields(scenes[i]);
+      auto ignored = entry.ignored_fields(run.scenes[i]);
       if (!ignored.empty()) {
         std::lock_guard<std::mutex> lock(print);
         std::cerr << "warning: " << (sweep ? p.id : a.spec) << ": the " << entry.name << " backend ignores " << ignored.size()
@@ -171,15 +198,30 @@ int command_run(const RunArgs& a) {
         std::cerr << " (listed in result.json ignored_fields)\n";
       }
     }
-    RunOutcome r = run_scene(scenes[i], entry, opt);
+    RunOutcome r = run_scene(run.scenes[i], entry, opt);
     {
       std::lock_guard<std::mutex> lock(print);
       std::cout << summarize_result(sweep ? p.id : opt.out_dir.string(), r.result) << std::flush;
       if (r.exit_code > worst) worst = r.exit_code;
     }
     sweep_progress.finished(false);
+    point_done(queue[k].run);
   });
   return worst;
+}
+
+int command_run(const RunArgs& a) {
+  if (is_suite(load_json_file(a.spec))) return command_run_suite(a);
+  if (!a.tier.empty() || !a.only.empty() || a.no_report)
+    throw SpecError(!a.tier.empty() ? "--tier" : !a.only.empty() ? "--only" : "--no-report",
+                    "only for a suite of experiments (a file with an \"experiments\" list), not for " + a.spec);
+  const PlannedRun plan = plan_run(a);
+  if (a.dry_run) {
+    for (const auto& p : plan.points) std::cout << p.id << "\t" << p.values.dump() << "\n";
+    std::cout << plan.points.size() << " point(s)\n";
+    return kExitOk;
+  }
+  return run_planned({plan}, a.jobs, a.quiet, nullptr);
 }
 
 int command_validate(const ValidateArgs& a) {

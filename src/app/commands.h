@@ -1,9 +1,13 @@
 #pragma once
 // The subcommands of the CLI, each a function of its parsed arguments.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "run/sweep.h"
+#include "scene/scene.h"
 
 namespace shaker {
 
@@ -46,6 +50,23 @@ struct ReportArgs {
 
 /// A scene, a sweep, or a suite of experiments (run/suite.h).
 int command_run(const RunArgs&);
+
+/// One `shaker run` of a spec, checked and expanded, ready to run: every point validated (bad input
+/// throws SpecError before anything runs) and each point's cost for the queue's order.
+struct PlannedRun {
+  RunArgs args;
+  bool sweep = false;
+  std::vector<SweepPoint> points;
+  std::vector<Scene> scenes;
+  std::vector<double> cost;
+};
+PlannedRun plan_run(const RunArgs&);
+/// The points of every run in one queue, the costliest first, `jobs` at a time (0: the usable
+/// cores); each run into its own args.out, finished sweep points skipped. run_done(r, seconds), when
+/// given, is called once run r's last point has ended, with the seconds since its first began.
+/// Returns the worst exit status.
+int run_planned(const std::vector<PlannedRun>& runs, int jobs, bool quiet,
+                const std::function<void(std::size_t, double)>& run_done);
 int command_run_suite(const RunArgs&);
 int command_report(const ReportArgs&);
 int command_validate(const ValidateArgs&);

@@ -60,8 +60,8 @@ int command_machine_time(const MachineTimeArgs& a) {
                "on a backend whose restart is exact.\n";
   const TimeToAnswer t = time_to_answer(rows, a.jobs > 0 ? a.jobs : usable_cores());
   std::cout << "\ntime to answer on " << t.cpus << " CPU(s), from the runs' recorded wall times, each queue costliest first: "
-            << hours(t.by_experiment_s) << " h experiment after experiment (as `shaker run experiments/suite.json` runs them), "
-            << hours(t.one_queue_s) << " h with every experiment's runs in one queue; " << hours(t.one_cpu_s)
+            << hours(t.by_experiment_s) << " h experiment after experiment (each its own queue), "
+            << hours(t.one_queue_s) << " h with every experiment's runs in one queue (as `shaker run experiments/suite.json` runs them); " << hours(t.one_cpu_s)
             << " h on one CPU. A model of the schedule over measured durations (runs that shared the cores count at their recorded time).\n";
   if (!skipped.empty()) {
     std::cout << skipped.size() << " record(s) left out (not a run record this build reads), the first: " << skipped.front() << "\n";

@@ -1,6 +1,7 @@
-// `shaker run SUITE`: the experiments of a suite (run/suite.h), each through command_run, then the
-// report through command_report.
+// `shaker run SUITE`: the points of a suite's experiments (run/suite.h) in one queue (run_planned),
+// then the report through command_report.
 
+#include <algorithm>
 #include <iostream>
 
 #include "app/cli.h"
@@ -26,7 +27,7 @@ int command_run_suite(const RunArgs& a) {
   o.dry_run = a.dry_run;
   SuiteHooks hooks;
   if (!a.quiet) hooks.log = [](const std::string& line) { std::cerr << line << "\n"; };
-  hooks.run = [&](const ExperimentRun& r) {
+  const auto args_of = [&](const ExperimentRun& r) {
     RunArgs run;
     run.spec = r.spec.string();
     run.backend = r.backend;
@@ -40,7 +41,16 @@ int command_run_suite(const RunArgs& a) {
     run.checkpoint_every = a.checkpoint_every;
     run.no_settle_cache = a.no_settle_cache;
     run.save_state = a.save_state;
-    return command_run(run);
+    return run;
+  };
+  hooks.run = [&](const ExperimentRun& r) { return command_run(args_of(r)); };
+  // One queue for the whole suite, the costliest points first: no CPU waits for an experiment's
+  // last long point while another experiment's points are ready.
+  hooks.run_pooled = [&](const std::vector<ExperimentRun>& runs, const std::function<void(std::size_t, double)>& done) {
+    std::vector<PlannedRun> plans;
+    for (const ExperimentRun& r : runs) plans.push_back(plan_run(args_of(r)));
+    const bool quiet = std::all_of(runs.begin(), runs.end(), [](const ExperimentRun& r) { return r.quiet; });
+    return run_planned(plans, a.jobs, quiet, done);
   };
   hooks.report = [](const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out) {
     ReportArgs report;

@@ -10,10 +10,12 @@
 //                        "report_inputs": ["../results/baseline", "../results/stability"]},
 //              "quick": {"out": "../runs/quick", "quiet": true, "sets": ["run.measure_cycles=2", ...]}}}
 //
+// The experiments' points run in one queue, the costliest first (run_planned, app/commands.h).
 // Paths are relative to the suite file's folder. "out" and "report_out" are where a tier goes
 // when --out is not given (with --out DIR: DIR and DIR/report); "report_inputs" are added to the
 // tier's report inputs (after the output directory) when they exist. Finished points are skipped (as by any `shaker run`), so an
-// interrupted suite resumes; each experiment's wall time is appended to DIR/timings.tsv.
+// interrupted suite resumes; each experiment's time (first point's start to last point's end) is
+// appended to DIR/timings.tsv.
 // Parsing is strict: every error is a SpecError naming the JSON pointer (or the flag).
 
 #include <filesystem>
@@ -80,14 +82,19 @@ struct SuiteRunOptions {
 
 struct SuiteHooks {
   std::function<int(const ExperimentRun&)> run;  ///< runs one experiment, returns its exit status
+  /// Runs every experiment's points in one queue (see run_planned in app/commands.h) and calls
+  /// done(k, seconds) as experiment k's last point ends; returns the worst exit status. When set,
+  /// run_suite uses it instead of `run` (which still lists the points of a dry run).
+  std::function<int(const std::vector<ExperimentRun>&, const std::function<void(std::size_t, double)>& done)> run_pooled;
   std::function<void(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out)> report;
   std::function<void(const std::string&)> log;   ///< one line per experiment; may be empty
 };
 
-/// Runs the selected experiments in order and then (unless options.report is false) the report.
+/// Runs the selected experiments (all their points in one queue with hooks.run_pooled; else in
+/// order, one after another, with hooks.run) and then (unless options.report is false) the report.
 /// Every experiment is checked (its spec loads, the overrides apply, the sweep expands) before any
 /// runs. An experiment without a point on options.backend is skipped. Returns the worst exit
-/// status of the experiments; a later experiment still runs after one that failed numerically.
+/// status of the experiments; the other experiments still run after one that failed numerically.
 int run_suite(const Suite& suite, const SuiteRunOptions& options, const SuiteHooks& hooks);
 
 }  // namespace shaker

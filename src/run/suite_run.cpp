@@ -1,4 +1,4 @@
-// run_suite (suite.h): the experiments of a tier in order, their wall times, then the report.
+// run_suite (suite.h): the experiments of a tier (in one queue, or in order), their times, then the report.
 
 #include <algorithm>
 #include <chrono>
@@ -90,17 +90,24 @@ int run_suite(const Suite& suite, const SuiteRunOptions& o, const SuiteHooks& ho
     return 0;
   }
   fs::create_directories(out);
-  int worst = 0;
-  for (const ExperimentRun& r : runs) {
-    log("== " + r.name + " (" + r.spec.string() + ") -> " + r.out.string());
-    const auto t0 = std::chrono::steady_clock::now();
-    const int code = hooks.run(r);
-    const long s = std::lround(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    // Appended, not rewritten: the file is a log of every pass over the suite.
+  // Appended, not rewritten: the file is a log of every pass over the suite.
+  const auto record = [&](const ExperimentRun& r, double seconds) {
     std::ofstream(out / "timings.tsv", std::ios::app)
-        << utc_now() << "\t" << r.name << "\t" << (o.backend.empty() ? "all" : o.backend) << "\t" << s << " s\t"
-        << load_average() << "\n";
-    worst = std::max(worst, code);
+        << utc_now() << "\t" << r.name << "\t" << (o.backend.empty() ? "all" : o.backend) << "\t" << std::lround(seconds)
+        << " s\t" << load_average() << "\n";
+  };
+  int worst = 0;
+  if (hooks.run_pooled) {
+    for (const ExperimentRun& r : runs) log("== " + r.name + " (" + r.spec.string() + ") -> " + r.out.string());
+    worst = hooks.run_pooled(runs, [&](std::size_t k, double seconds) { record(runs[k], seconds); });
+  } else {
+    for (const ExperimentRun& r : runs) {
+      log("== " + r.name + " (" + r.spec.string() + ") -> " + r.out.string());
+      const auto t0 = std::chrono::steady_clock::now();
+      const int code = hooks.run(r);
+      record(r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      worst = std::max(worst, code);
+    }
   }
   if (o.report && hooks.report) {
     std::vector<fs::path> inputs = {out};

@@ -1,7 +1,9 @@
 // Experiment suites: strict parsing (an unknown key, an unknown experiment or tier names the field),
-// and a run of a tiny suite that writes every point and timings.tsv and resumes where it stopped.
+// a run of a tiny suite that writes every point and timings.tsv and resumes where it stopped, and
+// one queue for all the experiments' points, the costliest first.
 
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -115,6 +117,43 @@ TEST(SuiteRun, WritesEveryPointAndTimingsThenResumesSkippingFinishedPoints) {
   int lines = 0;
   for (std::string line; std::getline(tsv, line); ++lines) EXPECT_NE(line.find("\ttiny\tall\t"), std::string::npos) << line;
   EXPECT_EQ(lines, 2);
+}
+
+TEST(SuiteRun, RunsEveryExperimentsPointsInOneQueueCostliestFirst) {
+  // Two experiments in the suite's order: "light" (two 50-particle points) and then "heavy" (one
+  // of 60 particles, so costlier by the queue's measure). One job: the order the points ran in is
+  // the order of the summary lines. Experiment after experiment would run light's points first.
+  SuiteDir d;
+  test::write_json(d.dir / "light.json", tiny_sweep());
+  json heavy = tiny_sweep();
+  heavy["particles"]["count"] = 60;
+  heavy["sweep"] = {{"vibration.amplitude_over_d", {0.9}}};
+  test::write_json(d.dir / "heavy.json", heavy);
+  test::write_json(d.file(), json::parse(R"({
+    "description": "two experiments",
+    "experiments": [{"name": "light"}, {"name": "heavy"}],
+    "tiers": {"full": {}, "quick": {"sets": ["run.measure_cycles=1"]}}
+  })"));
+  const fs::path out = d.dir / "out";
+  auto r = test::run_shaker("run '" + d.file().string() + "' --tier quick --jobs 1 --no-report --out '" + out.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::vector<std::string> ran;
+  std::istringstream lines(r.output);
+  for (std::string line; std::getline(lines, line);)
+    for (const fs::path& dir : {out / "light", out / "heavy"})
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.is_directory() && e.path().filename().string()[0] != '.' && line.rfind(e.path().filename().string() + ":", 0) == 0)
+          ran.push_back(dir.filename().string());
+  ASSERT_EQ(ran.size(), 3u) << r.output;
+  EXPECT_EQ(ran[0], "heavy") << r.output;
+  EXPECT_EQ(ran[1], "light");
+  EXPECT_EQ(ran[2], "light");
+  // One line per experiment in timings.tsv, each once its last point has ended.
+  std::ifstream tsv(out / "timings.tsv");
+  std::string text((std::istreambuf_iterator<char>(tsv)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\theavy\tall\t"), std::string::npos) << text;
+  EXPECT_NE(text.find("\tlight\tall\t"), std::string::npos) << text;
+  EXPECT_LT(text.find("\theavy\t"), text.find("\tlight\t")) << "heavy's only point ended first";
 }
 
 TEST(SuiteRun, SuiteFlagsOnASceneSpecAreRefused) {

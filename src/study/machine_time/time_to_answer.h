@@ -2,10 +2,11 @@
 // How long a set of runs takes to answer on N CPUs, from their recorded wall times: each run is one
 // job (a stopping rule's rounds run one after another), and a queue hands the costliest waiting run
 // to the first free CPU, as a sweep orders its points. Two ways of running a study: experiment
-// after experiment, each a queue of its own (as `shaker run experiments/suite.json` runs them: a CPU
-// idles while the last runs of an experiment finish), and all experiments' runs in one queue. A model of
-// the schedule over measured durations, not a measurement of one: runs recorded while they shared
-// the cores count at their recorded (longer) time.
+// after experiment, each a queue of its own (a CPU idles while the last runs of an experiment
+// finish), and all experiments' runs in one queue (as `shaker run experiments/suite.json` runs
+// them, ordered there by the estimated cost, here by the recorded time). A model of the schedule
+// over measured durations, not a measurement of one: runs recorded while they shared the cores
+// count at their recorded (longer) time.
 
 #include <vector>
 
