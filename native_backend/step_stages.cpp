@@ -54,7 +54,7 @@ bool NativeBackend::first_half(std::size_t i0, std::size_t i1, bool pending) {
   const double lim_inner2 = inner ? inner_.remake_threshold2() : INFINITY;
   // Far from the neighbour list's rebuild, the inner list's test bounds the outer one (see
   // bounds_outer_move): the sweep makes only the inner test, and when that fires (a remake, about
-  // one step in fifteen on the baseline) the outer test is made on its own, the same expression.
+  // one step in sixteen on the baseline) the outer test is made on its own, the same expression.
   const bool outer = !(inner && inner_.bounds_outer_move(lim2));
   const auto sweep = [&]<bool kPending, bool kSpin>() {
     return outer ? kick_drift<kPending, kSpin, true>(i0, i1, h, dt, p, g, xr, yr, lim2, xs, ys, lim_inner2)
