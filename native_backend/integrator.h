@@ -9,6 +9,13 @@
 
 namespace shaker::native {
 
+/// Whether (x, y) lies more than sqrt(limit2) from (x0, y0): the move tests of the neighbour list
+/// and the inner pair list, one expression wherever they are made, so the same answer to the bit.
+inline bool moved_beyond(double x, double y, double x0, double y0, double limit2) {
+  const double dx = x - x0, dy = y - y0;
+  return dx * dx + dy * dy > limit2;
+}
+
 /// v += (h/m) F; x += dt v; with kSpin, omega += (h/I) torque; then the force record is set to
 /// the next force pass's starting value (0, -g m, 0), whole (set here, while the forces are in
 /// cache, instead of in a sweep of its own). With kPendingKick, the previous step's second half
@@ -36,25 +43,18 @@ inline int kick_drift(std::size_t i0, std::size_t i1, double h, double dt, Parti
     p.f[i] = ForceTorque{0, -g * p.m[i], 0, 0};
     p.x[i] += dt * p.vx[i];
     p.y[i] += dt * p.vy[i];
-    if constexpr (kOuterTest) {
-      const double dx = p.x[i] - xr[i], dy = p.y[i] - yr[i];
-      moved |= dx * dx + dy * dy > limit2;
-    }
-    const double sx = p.x[i] - xs[i], sy = p.y[i] - ys[i];
-    moved_inner |= sx * sx + sy * sy > inner_limit2;
+    if constexpr (kOuterTest) moved |= moved_beyond(p.x[i], p.y[i], xr[i], yr[i], limit2);
+    moved_inner |= moved_beyond(p.x[i], p.y[i], xs[i], ys[i], inner_limit2);
   }
   return (moved != 0 ? 1 : 0) | (moved_inner != 0 ? 2 : 0);
 }
 
 /// Whether some particle of [i0, i1) is more than sqrt(limit2) from (xr, yr): kick_drift's first
-/// test, the same expression, alone.
+/// test, alone.
 inline bool moved_past(std::size_t i0, std::size_t i1, const double* __restrict x, const double* __restrict y,
                        const double* __restrict xr, const double* __restrict yr, double limit2) {
   int moved = 0;
-  for (std::size_t i = i0; i < i1; ++i) {
-    const double dx = x[i] - xr[i], dy = y[i] - yr[i];
-    moved |= dx * dx + dy * dy > limit2;
-  }
+  for (std::size_t i = i0; i < i1; ++i) moved |= moved_beyond(x[i], y[i], xr[i], yr[i], limit2);
   return moved != 0;
 }
 

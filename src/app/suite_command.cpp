@@ -43,10 +43,10 @@ int command_run_suite(const RunArgs& a) {
     run.save_state = a.save_state;
     return run;
   };
-  hooks.run = [&](const ExperimentRun& r) { return command_run(args_of(r)); };
+  hooks.list = [&](const ExperimentRun& r) { command_run(args_of(r)); };
   // One queue for the whole suite, the costliest points first: no CPU waits for an experiment's
   // last long point while another experiment's points are ready.
-  hooks.run_pooled = [&](const std::vector<ExperimentRun>& runs, const std::function<void(std::size_t, double)>& done) {
+  hooks.run = [&](const std::vector<ExperimentRun>& runs, const std::function<void(std::size_t, double)>& done) {
     std::vector<PlannedRun> plans;
     for (const ExperimentRun& r : runs) plans.push_back(plan_run(args_of(r)));
     const bool quiet = std::all_of(runs.begin(), runs.end(), [](const ExperimentRun& r) { return r.quiet; });

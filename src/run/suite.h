@@ -77,21 +77,20 @@ struct SuiteRunOptions {
   std::string tier = "full", only, backend;
   std::vector<std::string> sets;  ///< after the tier's
   bool report = true, quiet = false;
-  bool dry_run = false;  ///< hooks.run only (it lists the points): no timings, no report
+  bool dry_run = false;  ///< hooks.list only (it lists the points): no timings, no report
 };
 
 struct SuiteHooks {
-  std::function<int(const ExperimentRun&)> run;  ///< runs one experiment, returns its exit status
+  std::function<void(const ExperimentRun&)> list;  ///< a dry run: lists one experiment's points
   /// Runs every experiment's points in one queue (see run_planned in app/commands.h) and calls
-  /// done(k, seconds) as experiment k's last point ends; returns the worst exit status. When set,
-  /// run_suite uses it instead of `run` (which still lists the points of a dry run).
-  std::function<int(const std::vector<ExperimentRun>&, const std::function<void(std::size_t, double)>& done)> run_pooled;
+  /// done(k, seconds) as experiment k's last point ends; returns the worst exit status.
+  std::function<int(const std::vector<ExperimentRun>&, const std::function<void(std::size_t, double)>& done)> run;
   std::function<void(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out)> report;
   std::function<void(const std::string&)> log;   ///< one line per experiment; may be empty
 };
 
-/// Runs the selected experiments (all their points in one queue with hooks.run_pooled; else in
-/// order, one after another, with hooks.run) and then (unless options.report is false) the report.
+/// Runs the selected experiments, all their points in one queue (hooks.run), and then (unless
+/// options.report is false) the report.
 /// Every experiment is checked (its spec loads, the overrides apply, the sweep expands) before any
 /// runs. An experiment without a point on options.backend is skipped. Returns the worst exit
 /// status of the experiments; the other experiments still run after one that failed numerically.

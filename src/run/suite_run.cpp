@@ -1,7 +1,5 @@
-// run_suite (suite.h): the experiments of a tier (in one queue, or in order), their times, then the report.
+// run_suite (suite.h): the experiments of a tier in one queue, their times, then the report.
 
-#include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <fstream>
@@ -86,7 +84,7 @@ int run_suite(const Suite& suite, const SuiteRunOptions& o, const SuiteHooks& ho
     runs.push_back(std::move(r));
   }
   if (o.dry_run) {
-    for (const ExperimentRun& r : runs) hooks.run(r);
+    for (const ExperimentRun& r : runs) hooks.list(r);
     return 0;
   }
   fs::create_directories(out);
@@ -96,19 +94,8 @@ int run_suite(const Suite& suite, const SuiteRunOptions& o, const SuiteHooks& ho
         << utc_now() << "\t" << r.name << "\t" << (o.backend.empty() ? "all" : o.backend) << "\t" << std::lround(seconds)
         << " s\t" << load_average() << "\n";
   };
-  int worst = 0;
-  if (hooks.run_pooled) {
-    for (const ExperimentRun& r : runs) log("== " + r.name + " (" + r.spec.string() + ") -> " + r.out.string());
-    worst = hooks.run_pooled(runs, [&](std::size_t k, double seconds) { record(runs[k], seconds); });
-  } else {
-    for (const ExperimentRun& r : runs) {
-      log("== " + r.name + " (" + r.spec.string() + ") -> " + r.out.string());
-      const auto t0 = std::chrono::steady_clock::now();
-      const int code = hooks.run(r);
-      record(r, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      worst = std::max(worst, code);
-    }
-  }
+  for (const ExperimentRun& r : runs) log("== " + r.name + " (" + r.spec.string() + ") -> " + r.out.string());
+  const int worst = hooks.run(runs, [&](std::size_t k, double seconds) { record(runs[k], seconds); });
   if (o.report && hooks.report) {
     std::vector<fs::path> inputs = {out};
     for (const auto& p : tier.report_inputs) {
