@@ -3,14 +3,41 @@
 # kill / TERM / INT, resume, concurrent shards, determinism and restart, each against the built
 # binary (build/shaker). A case passes when the exit status is the one expected, the message names
 # what it must, and nothing partial or outside --out is left. Prints one line per case and a tally;
-# exit status 1 when a case fails. Usage: scripts/reliability_check.sh [SHAKER]
+# exit status 1 when a case fails.
+# Usage: scripts/reliability_check.sh [--private-copy] [SHAKER]
+#   --private-copy: run every attack on a copy of SHAKER placed in a directory of mode 0700 (as a
+#   checkout under /root is), so that no attack can depend on where the checkout lies or on the
+#   permissions of the directories above it. The test suite runs the check this way.
 set -uo pipefail
 cd "$(dirname "$0")/.."
+umask 022  # the other-user attacks read the check's files: they must be readable by others
+private_copy=0
+if [ "${1:-}" = "--private-copy" ]; then private_copy=1; shift; fi
 SHAKER=$(realpath "${1:-build/shaker}")
 [ -x "$SHAKER" ] || { echo "reliability_check: no binary at $SHAKER (build first)" >&2; exit 2; }
 W=$(mktemp -d /tmp/shaker-reliability.XXXXXX)
 chmod 755 "$W"
-trap 'umount "$W/full" 2>/dev/null; rm -rf "$W"' EXIT
+P=""
+trap 'umount "$W/full" 2>/dev/null; rm -rf "$W" ${P:+"$P"}' EXIT
+if [ $private_copy = 1 ]; then
+  P=$(mktemp -d /tmp/shaker-private.XXXXXX)  # mode 0700, like /root
+  install -m 0755 "$SHAKER" "$P/shaker"
+  SHAKER="$P/shaker"
+fi
+# Attacks run as another user start a copy of the binary that every user can execute, in the check's
+# own work directory (mode 0755 under /tmp), never the built binary itself: the directories above a
+# checkout (/root is mode 0700 on Debian) need not be reachable by that user.
+mkdir -p "$W/bin" && install -m 0755 "$SHAKER" "$W/bin/shaker"
+OTHER_SHAKER="$W/bin/shaker"
+# other_user_skip: empty when `nobody` can run the copy, else why not (the attack is then skipped).
+other_user_skip() {
+  command -v runuser > /dev/null || { echo "no runuser"; return; }
+  id nobody > /dev/null 2>&1 || { echo "no user nobody"; return; }
+  local out
+  out=$(runuser -u nobody -- "$OTHER_SHAKER" --version 2>&1) ||
+    echo "user nobody cannot execute a copy of the binary in $W/bin ($(echo "$out" | tail -1 | cut -c1-120))"
+}
+as_other_user() { runuser -u nobody -- "$OTHER_SHAKER" "$@"; }
 pass=0 fail=0 skip=0
 ok() { pass=$((pass + 1)); printf 'pass  %s\n' "$1"; }
 ko() { fail=$((fail + 1)); printf 'FAIL  %s: %s\n' "$1" "$2"; }
@@ -101,10 +128,11 @@ else ko "swept strings with ../ and 300 characters stay in --out, ids bounded" "
 touch "$W/a_file"
 expect "--out is a file"                  2 "--out" -- run "$W/small.json" --out "$W/a_file"
 mkdir -p "$W/readonly" && chmod 555 "$W/readonly"
-if command -v runuser > /dev/null && id nobody > /dev/null 2>&1; then
-  out=$(runuser -u nobody -- "$SHAKER" run "$W/small.json" --quiet --out "$W/readonly/out" 2>&1); rc=$?
+why_not=$(other_user_skip)
+if [ -z "$why_not" ]; then
+  out=$(as_other_user run "$W/small.json" --quiet --out "$W/readonly/out" 2>&1); rc=$?
   if [ $rc = 2 ] && echo "$out" | grep -q -- "--out"; then ok "read-only --out (as nobody)"; else ko "read-only --out (as nobody)" "exit $rc: $out"; fi
-else sk "read-only --out" "no runuser or no user nobody"; fi
+else sk "read-only --out (as nobody)" "$why_not"; fi
 mkdir -p "$W/full"
 if mount -t tmpfs -o size=8k tmpfs "$W/full" 2> /dev/null; then
   out=$("$SHAKER" run "$W/small.json" --quiet --out "$W/full/out" 2>&1); rc=$?

@@ -4,7 +4,7 @@
 # only when something is missing, so a second run costs a few seconds.
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config git
-      libbox2d-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
+      libbox2d-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libboost-dev
       libgtest-dev libgmock-dev libbenchmark-dev gnuplot-nox chromium python3-vtk9
       clang libclang-rt-14-dev)
 missing=()

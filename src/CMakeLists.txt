@@ -13,3 +13,5 @@ target_compile_definitions(shaker_core PUBLIC JSON_DIAGNOSTICS=1
 target_include_directories(shaker_core PRIVATE ${SHAKER_GENERATED_DIR})
 add_dependencies(shaker_core shaker_git_describe)
 target_link_libraries(shaker_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads)
+# Boost.Math (header-only): the t and F distributions of the seed pooling (results/combined.cpp).
+target_link_libraries(shaker_core PRIVATE Boost::headers)

@@ -55,8 +55,10 @@ set_tests_properties(QuickTier.EveryExperimentRunsAndReports PROPERTIES
 
 # The reliability check (scripts/reliability_check.sh): every attack on the binary (bad specs,
 # --set, sweep ids, --out, a full disk, a read-only directory, signals, resume, concurrent shards,
-# determinism) ends as it must, with nothing partial left.
+# determinism) ends as it must, with nothing partial left. It runs on a copy of the binary in a
+# mode-0700 directory, as a checkout under /root is, so that no attack depends on where the checkout
+# lies or on the permissions above it.
 add_test(NAME ReliabilityCheck.EveryAttackEndsCleanly
-         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/reliability_check.sh $<TARGET_FILE:shaker>
+         COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/reliability_check.sh --private-copy $<TARGET_FILE:shaker>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(ReliabilityCheck.EveryAttackEndsCleanly PROPERTIES LABELS unit TIMEOUT 600 REQUIRED_FILES $<TARGET_FILE:shaker>)

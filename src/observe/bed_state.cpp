@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "observe/bed_period.h"
 #include "observe/csv_text.h"
 
 namespace shaker {
@@ -127,8 +128,11 @@ nlohmann::json BedState::finish() {
     if (c + 1 < cycles_ || std::isfinite(takeoff_deg_[c])) has_flight[c] = std::isfinite(takeoff_deg_[c]) ? 1 : 0;
   }
   const Estimate flight = block_mean(flight_deg), frac = block_mean(has_flight);
+  std::vector<double> phase0_com(cycles_, kNaN);
+  for (long c : done) phase0_com[c] = at(c, 0, Com);
+  const BedPeriod period = bed_period(phase0_com, d);
 
-  j["definition"] = "docs/observables.md#bed_state (v1)";
+  j["definition"] = "docs/observables.md#bed_state (v2.1)";
   j["cycles"] = static_cast<long>(done.size());
   j["frames_per_cycle"] = frames_;
   j["phase_deg"] = frame_deg_;
@@ -154,6 +158,12 @@ nlohmann::json BedState::finish() {
   j["ci95"]["landing_phase_deg"] = interval_json(landing);
   j["ci95"]["flight_deg"] = interval_json(flight);
   j["ci95"]["cycles_with_flight_fraction"] = interval_json(frac);
+  j["period_cycles"] = period.period_cycles;
+  j["period"] = {{"phase0_com_lag1_autocorrelation", num(period.lag1_autocorrelation)},
+                 {"phase0_com_alternation_over_d", num(period.alternation_over_d)},
+                 {"cycle_pairs", period.cycles},
+                 {"rule", "period 2 where the lag-1 autocorrelation of the phase-0 centre-of-mass height is below -0.5 "
+                          "and it alternates by at least 0.05 d"}};
   if (ctx_.gravity > 0 && ctx_.amplitude > 0 && ctx_.omega > 0) {
     const double gamma = ctx_.amplitude * ctx_.omega * ctx_.omega / ctx_.gravity;
     j["gamma"] = gamma;

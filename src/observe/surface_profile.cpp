@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "observe/csv_text.h"
+#include "observe/surface_waves.h"
 #include "scene/side_wall_frame.h"
 
 namespace shaker {
@@ -67,7 +68,7 @@ nlohmann::json SurfaceProfile::finish() {
   long seen = 0;
   for (long c = 0; c < cycles; ++c) seen += std::isfinite(centre[c]);
 
-  j["definition"] = "docs/observables.md#surface_profile (v2)";
+  j["definition"] = "docs/observables.md#surface_profile (v2.1)";
   j["cycles"] = seen;
   j["columns"] = columns_;
   j["column_width_m"] = column_width_;
@@ -82,6 +83,14 @@ nlohmann::json SurfaceProfile::finish() {
   j["ci95"]["centre_over_d"] = interval_json(e_c);
   j["ci95"]["left_over_d"] = interval_json(e_l);
   j["ci95"]["right_over_d"] = interval_json(e_r);
+  // f/2 waves flip every cycle, f/4 waves (over a bed of period 2) every other one.
+  const SurfaceWaves w1 = surface_waves(top_, cycles, columns_, d, 1), w2 = surface_waves(top_, cycles, columns_, d, 2);
+  j["standing_waves"] = w1.standing_waves || w2.standing_waves;
+  j["wave_lag1_pattern_correlation"] = num(w1.pattern_correlation.value);
+  j["wave_lag2_pattern_correlation"] = num(w2.pattern_correlation.value);
+  j["ci95"]["wave_lag1_pattern_correlation"] = interval_json(w1.pattern_correlation);
+  j["ci95"]["wave_lag2_pattern_correlation"] = interval_json(w2.pattern_correlation);
+  j["wave_pattern_rms_over_d"] = num(w1.pattern_rms_over_d);
   j["file"] = "surface_profile.csv";
 
   CsvText csv({"column", "x_m", "height_m", "lo_m", "hi_m", "cycles"});

@@ -24,7 +24,7 @@ void WallShear::begin(const RunContext& ctx) {
   win_imp_.assign(cycles_ * kBedWindows, 0.0);
   bin_win_.assign(static_cast<std::size_t>(bins_) * kBedWindows, 0.0);
   down_.assign(cycles_, 0.0), up_.assign(cycles_, 0.0), net_.assign(cycles_, 0.0);
-  left_.assign(cycles_, 0.0), right_.assign(cycles_, 0.0);
+  left_.assign(cycles_, 0.0), right_.assign(cycles_, 0.0), vertical_.assign(cycles_, 0.0);
   steps_seen_.assign(cycles_, 0);
   cyc_ft_.assign(spc_, 0.0);
   cyc_win_.assign(spc_, 0);
@@ -88,6 +88,9 @@ void WallShear::on_step(const StepSample& s) {
   (ft < 0 ? down_[c] : up_[c]) += std::abs(ft) * dt;
   net_[c] += ft * dt;
   left_[c] += ft_l * dt, right_[c] += ft_r * dt;
+  // The lab-vertical force of the side walls on the bed: on a leaning wall the normal load has an
+  // upward part (sin theta), which the along-wall drag leaves out.
+  vertical_[c] += (l[Wall::Left].fy + l[Wall::Right].fy) * dt;
   const int w = static_cast<int>(motion_.window());
   win_steps_[c * kBedWindows + w] += 1;
   win_imp_[c * kBedWindows + w] += ft * dt;
@@ -130,6 +133,7 @@ nlohmann::json WallShear::finish() {
   const Estimate net = block_mean(series([&](long c) { return net_[c] / T; }));
   const Estimate net_left = block_mean(series([&](long c) { return left_[c] / T; }));
   const Estimate net_right = block_mean(series([&](long c) { return right_[c] / T; }));
+  const Estimate net_vertical = block_mean(series([&](long c) { return vertical_[c] / T; }));
   Estimate win_net[kBedWindows], win_deg[kBedWindows];
   for (int w = 0; w < kBedWindows; ++w) {
     win_net[w] = block_mean(series([&](long c) { return win_imp_[c * kBedWindows + w] / T; }));
@@ -187,7 +191,7 @@ nlohmann::json WallShear::finish() {
   const double peak_down = bmin >= 0 ? std::max(0.0, -tv[bmin]) : kNaN;
   const double peak_up = bmax >= 0 ? std::max(0.0, tv[bmax]) : kNaN;
 
-  j["definition"] = "docs/observables.md#wall_shear (v2)";
+  j["definition"] = "docs/observables.md#wall_shear (v2.1)";
   j["cycles"] = static_cast<long>(done.size());
   j["bins"] = bins_;
   j["bed_weight_N"] = Mg;
@@ -206,6 +210,12 @@ nlohmann::json WallShear::finish() {
   j["net_right_N"] = num(net_right.value);
   j["ci95"]["net_left_N"] = interval_json(net_left);
   j["ci95"]["net_right_N"] = interval_json(net_right);
+  j["net_vertical_N"] = num(net_vertical.value);
+  j["net_vertical_over_Mg"] = num(Mg > 0 ? net_vertical.value / Mg : kNaN);
+  j["ci95"]["net_vertical_N"] = interval_json(net_vertical);
+  j["ci95"]["net_vertical_over_Mg"] = Mg > 0 ? interval_json(Estimate{net_vertical.value / Mg, net_vertical.se / Mg,
+                                                                       net_vertical.lo / Mg, net_vertical.hi / Mg})
+                                             : nlohmann::json(nullptr);
   j["impulse_down_Ns"] = num(down.value);
   j["impulse_up_Ns"] = num(up.value);
   j["down_up_ratio"] = num(ratio.value);

@@ -42,7 +42,7 @@ class WallShear : public Observer {
     a.nest("bed_motion", [&](StateArchive& s) { motion_.persist(s); });
     a("bin_steps", bin_steps_), a("tang", tang_), a("norm", norm_), a("floor", floor_);
     a("win_steps", win_steps_), a("bin_win", bin_win_), a("down", down_), a("up", up_), a("net", net_);
-    a("left", left_), a("right", right_), a("win_imp", win_imp_), a("steps_seen", steps_seen_);
+    a("left", left_), a("right", right_), a("vertical", vertical_), a("win_imp", win_imp_), a("steps_seen", steps_seen_);
     a("cycle_ft", cyc_ft_), a("cycle_window", cyc_win_), a("shift_imp", shift_imp_);
   }
  private:
@@ -59,6 +59,7 @@ class WallShear : public Observer {
   std::vector<double> bin_win_;          ///< [bin][window] steps (all cycles)
   std::vector<double> down_, up_, net_;  ///< [cycle] impulses (N s)
   std::vector<double> left_, right_;     ///< [cycle] net impulse of each side wall (N s)
+  std::vector<double> vertical_;         ///< [cycle] lab-vertical impulse of both side walls (N s)
   std::vector<double> win_imp_;          ///< [cycle][window] net impulse (N s)
   std::vector<long> steps_seen_;         ///< [cycle]
   // Edge shifts of the event windows, evaluated at the end of each cycle from its steps.

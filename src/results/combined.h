@@ -17,11 +17,21 @@ struct SeedSample {
   bool defined() const { return value == value; }
 };
 
-/// The combined reading: mean over the seeds that define the quantity, with a 95 % interval.
+/// How the seeds were pooled (docs/report.md, "Seeds").
+enum class Pooling {
+  One,             ///< a single seed: its own interval
+  Pooled,          ///< two seeds, no offset found: their cycles pooled (fixed effect)
+  RandomEffects,   ///< two seeds with an offset, or three or more: the seed means' spread, t with k - 1 dof
+  SpreadOnly,      ///< a seed lacks an interval: the seed means' spread alone
+};
+
+/// The combined reading over the seeds that define the quantity, with a 95 % interval.
 struct Combined {
   double value = kNaN, lo = kNaN, hi = kNaN;
   int seeds = 0;       ///< seeds that define the value
   double cycles = 0;   ///< measured cycles summed over those seeds
+  Pooling pooling = Pooling::One;
+  double offset_p = kNaN;  ///< p-value of the test for a between-seed offset (k >= 2)
   bool defined() const { return value == value; }
   bool has_interval() const { return lo == lo && hi == hi; }
   double half() const { return has_interval() ? 0.5 * (hi - lo) : kNaN; }
@@ -29,11 +39,23 @@ struct Combined {
   bool below_zero() const { return has_interval() && hi < 0; }
 };
 
-/// Mean of the seeds with the half-width max(within, between):
-///   within  = sqrt(sum h_i^2) / k           (the per-seed intervals of a mean of k independent runs)
-///   between = t_{0.975,k-1} s / sqrt(k)     (the seed-to-seed spread; k >= 2)
-/// With one seed the run's own interval. When a seed lacks an interval, `within` is undefined and
-/// only `between` is used (k >= 2); with one such seed there is no interval.
+/// Significance level of the test for a between-seed offset (a one-way analysis of variance of the
+/// seeds' blocks) that decides whether two seeds are pooled.
+inline constexpr double kSeedOffsetAlpha = 0.10;
+
+/// Seeds combined as independent replicates of one scene (docs/report.md, "Seeds"). Each seed's
+/// standard error is its half-width over t_{0.975, nu_i}, nu_i = min(10, cycles_i) - 1 (its blocks,
+/// docs/observables.md §1), its per-cycle variance cycles_i se_i^2.
+/// * One seed: its own interval.
+/// * Two seeds: tested for an offset (F of the between- over the pooled within-seed variance per
+///   cycle, F(1, nu_1 + nu_2)). Without one (p >= 0.10) they are one process: the value is their
+///   mean weighted by cycles, the per-cycle variance pooled and divided by all the cycles, t with
+///   nu_1 + nu_2 dof, scaled up by sqrt(F) where F > 1; so two agreeing seeds narrow the interval.
+///   With one: the random-effects interval below, t = 12.7.
+/// * Three or more: random effects (DerSimonian-Laird tau^2, zero unless the seeds scatter more
+///   than their errors; Hartung-Knapp variance; t with k - 1 dof), which covers at the nominal
+///   rate with or without an offset.
+/// A seed without an interval leaves the seed means' spread, t_{0.975,k-1} s / sqrt(k).
 Combined combine_seeds(const std::vector<SeedSample>& samples);
 
 /// A difference a - b with the combined half-width sqrt(h_a^2 + h_b^2) (independent runs); seeds and
@@ -45,5 +67,10 @@ Combined mean_of(const std::vector<Combined>& parts);
 
 /// Two-sided 95 % Student t quantile, dof >= 1.
 double t975(int dof);
+/// The same for a real dof > 0 (Satterthwaite's).
+double t975_real(double dof);
+
+/// "one seed", "pooled", "random effects", "spread only".
+const char* pooling_name(Pooling p);
 
 }  // namespace shaker::report

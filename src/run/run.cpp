@@ -472,7 +472,7 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
     std::filesystem::remove(checkpoint, ec);
     return out;
   }
-  // The stopping rule: rounds of measure_cycles, 2 x, 4 x, ... (capped at max_cycles), each a
+  // The stopping rule: rounds of measure_cycles, g x, g^2 x, ... (g = growth, capped at max_cycles), each a
   // complete run from the same seed, until every interval is tight enough. Every round settles and
   // warms up the same bed: with an exact restart the later rounds start from the first round's bed
   // at the end of warm-up (the same bits, less time). A round that ended is noted in
@@ -533,7 +533,7 @@ RunOutcome run_scene(const Scene& scene, const BackendEntry& entry, const RunOpt
     finished[key] = {{"criteria", detail}, {"status", out.status}, {"failed", failed}, {"met", met},
                      {"wall_time_s", round_time}};
     write_file_atomic(rounds_file, finished.dump(1) + "\n");
-    cycles = static_cast<int>(std::min<long long>(2LL * cycles, scene.run.until.max_cycles));
+    cycles = static_cast<int>(std::min<long long>(static_cast<long long>(scene.run.until.growth) * cycles, scene.run.until.max_cycles));
   }
   out.result["stopping"] = {{"reason", reason},
                             {"measure_cycles", cycles},

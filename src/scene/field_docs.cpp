@@ -195,7 +195,7 @@ const std::vector<FieldDoc>& scene_field_docs() {
        "Length of a scene without vibration.",
        "", ""},
       {"/run/until", "",
-       "Stopping rule: measure_cycles, then twice as many, … up to `max_cycles`, until every named 95 % interval is tight: `{\"observables.<name>.<value>\": {\"ci_half_width_rel\": x} or {\"ci_half_width_abs\": y}, ..., \"max_cycles\": N}`. Each round is a complete run from the same seed.",
+       "Stopping rule: measure_cycles, then `growth` (an integer in [2, 100], default 2) times as many, … up to `max_cycles`, until every named 95 % interval is tight: `{\"observables.<name>.<value>\": {\"ci_half_width_rel\": x} or {\"ci_half_width_abs\": y}, ..., \"max_cycles\": N, \"growth\": 2}`. Each round is a complete run from the same seed.",
        "object", ""},
       {"/observables", "",
        "What to measure and write (a scene pays only for what it asks for): `displacement_field`, `convection`, `wall_shear`, `wall_contacts`, `bed_state`, `momentum_closure`, `surface_profile`, `stability_audit` (docs/observables.md).",

@@ -117,12 +117,13 @@ struct StopCriterion {
   double rel = 0, abs = 0;
 };
 
-/// run.until: measure_cycles, then twice as many, ... up to max_cycles, until every criterion
-/// holds. Each round is a complete run from the same seed, so the final record is exactly the
-/// run of its cycle count; the record says why it stopped.
+/// run.until: measure_cycles, then `growth` times as many, ... up to max_cycles, until every
+/// criterion holds. Each round is a complete run from the same seed, so the final record is exactly
+/// the run of its cycle count; the record says why it stopped.
 struct StopRule {
   std::vector<StopCriterion> criteria;
   int max_cycles = 0;
+  int growth = 2;  ///< cycles of a round over those of the round before
   bool active() const { return !criteria.empty(); }
 };
 

@@ -352,8 +352,14 @@ void parse_until(const json& u, const std::string& path, RunLength& r) {
       r.until.max_cycles = static_cast<int>(it.value().get<long long>());
       continue;
     }
+    if (it.key() == "growth") {
+      if (!it.value().is_number_integer() || it.value().get<long long>() < 2 || it.value().get<long long>() > 100)
+        throw SpecError(kp, "expected an integer in [2, 100] (each round measures this many times the cycles of the one before)");
+      r.until.growth = static_cast<int>(it.value().get<long long>());
+      continue;
+    }
     if (it.key().rfind("observables.", 0) != 0 || std::count(it.key().begin(), it.key().end(), '.') < 2)
-      throw SpecError(kp, "expected a dotted path to an observable value, \"observables.<name>.<value>\" (or \"max_cycles\")");
+      throw SpecError(kp, "expected a dotted path to an observable value, \"observables.<name>.<value>\" (or \"max_cycles\", \"growth\")");
     if (!it.value().is_object() || it.value().size() != 1)
       throw SpecError(kp, "expected {\"ci_half_width_rel\": x} or {\"ci_half_width_abs\": y}");
     StopCriterion c;

@@ -60,6 +60,7 @@ nlohmann::json scene_to_json(const Scene& s) {
               {"duration", s.run.duration}};
   if (s.run.until.active()) {
     json u = {{"max_cycles", s.run.until.max_cycles}};
+    if (s.run.until.growth != 2) u["growth"] = s.run.until.growth;
     for (const auto& c : s.run.until.criteria)
       u[c.path] = c.rel > 0 ? json{{"ci_half_width_rel", c.rel}} : json{{"ci_half_width_abs", c.abs}};
     j["run"]["until"] = u;

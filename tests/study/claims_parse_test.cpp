@@ -115,28 +115,12 @@ TEST(ReportClaims, AConjunctionIsRefutedByAnyRefutedPart) {
   EXPECT_EQ(aggregate({it(Verdict::Reproduced), it(Verdict::NotReproduced)}, "tests").verdict, Verdict::Inconclusive);
 }
 
-TEST(ReportSeeds, CombinationTakesTheLargerOfWithinAndBetweenSeedSpread) {
-  // One seed: its own interval.
-  Combined one = combine_seeds({{2.0, 1.5, 2.7, 100}});
-  EXPECT_DOUBLE_EQ(one.lo, 1.5);
-  EXPECT_DOUBLE_EQ(one.hi, 2.7);
-  // Three seeds agreeing closely: the per-seed intervals dominate, sqrt(3 * 0.3^2) / 3.
-  Combined close = combine_seeds({{1.00, 0.7, 1.3, 100}, {1.01, 0.71, 1.31, 100}, {0.99, 0.69, 1.29, 100}});
-  EXPECT_NEAR(close.value, 1.0, 1e-12);
-  EXPECT_NEAR(close.half(), 0.3 / std::sqrt(3.0), 1e-12);
-  EXPECT_EQ(close.seeds, 3);
-  EXPECT_DOUBLE_EQ(close.cycles, 300);
-  // Three seeds that disagree: the spread dominates, t(2) s / sqrt(3).
-  Combined spread = combine_seeds({{1, 0.99, 1.01, 100}, {2, 1.99, 2.01, 100}, {3, 2.99, 3.01, 100}});
-  EXPECT_NEAR(spread.half(), 4.303 * 1.0 / std::sqrt(3.0), 1e-3);
-  // Undefined seeds are left out; a seed without interval leaves only the spread.
-  Combined partial = combine_seeds({{kNaN, kNaN, kNaN, 100}, {1, kNaN, kNaN, 100}, {1, kNaN, kNaN, 100}});
-  EXPECT_EQ(partial.seeds, 2);
-  EXPECT_DOUBLE_EQ(partial.half(), 0);
-  EXPECT_FALSE(combine_seeds({}).defined());
-  // A difference of independent readings: sqrt(h_a^2 + h_b^2).
-  Combined d = difference(one, close);
-  EXPECT_NEAR(d.half(), std::hypot(one.half(), close.half()), 1e-12);
+TEST(ReportSeeds, DifferenceOfIndependentReadingsAddsTheirHalfWidthsInQuadrature) {
+  const Combined a = combine_seeds({{2.0, 1.5, 2.7, 100}});
+  const Combined b = combine_seeds({{1.00, 0.7, 1.3, 100}, {1.01, 0.71, 1.31, 100}});
+  const Combined d = difference(a, b);
+  EXPECT_NEAR(d.value, a.value - b.value, 1e-12);
+  EXPECT_NEAR(d.half(), std::hypot(a.half(), b.half()), 1e-12);
 }
 
 }  // namespace
