@@ -9,6 +9,7 @@
 #include "report/findings.h"
 #include "report/point_title.h"
 #include "report/contact_model_table.h"
+#include "report/direction_map.h"
 #include "report/fig_displacement.h"
 #include "report/fig_phase.h"
 #include "report/fig_sweeps.h"
@@ -56,8 +57,9 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
       rs.reference >= 0
           ? "Differences are taken from the paper's model, **" + rs.configs[0].label + "**, at the same scene point."
           : "There are no native/paper_linear runs: the tables show values without differences from the paper's model.");
-  rc.summary.push_back("Seeds of one configuration at one scene point are combined: the mean of the seeds, with the 95 % "
-                       "half-width max(√Σhᵢ²/k, t₀.₉₇₅,ₖ₋₁·s/√k) (see docs/report.md). Cells read `value [lo, hi]`; "
+  rc.summary.push_back("Seeds of one configuration at one scene point are replicates (docs/report.md, \"Seeds\"): two seeds "
+                       "are pooled into one interval unless a test finds an offset between them (then t₀.₉₇₅,₁ = 12.7 on "
+                       "their spread); three or more give a random-effects interval. Cells read `value [lo, hi]`; "
                        "✱ marks a difference whose interval excludes 0; n/a = undefined.");
   std::vector<std::string> warn;
   for (const auto& r : rs.runs)
@@ -150,6 +152,7 @@ ReportContent build_content(const ResultSet& rs, const ClaimVerdicts& claims, co
   rc.figures.push_back(width_depth_figure(rs, gp, files));
   rc.figures.push_back(amplitude_figure(rs, gp, files));
   rc.figures.push_back(inclined_walls_figure(rs, gp, files));
+  rc.figures.push_back(direction_map_figure(rs, gp, files));
   rc.figures.push_back(phase_figure(rs, gp, files));
   rc.work_precision = work_precision_section(rs, gp, files);
   rc.stability = stability_section(rs, files);

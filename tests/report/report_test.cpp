@@ -64,6 +64,13 @@ Row find_row(const std::vector<Row>& rows, const Row& match) {
   return {};
 }
 
+std::string fx_num(double x) {
+  std::string t = std::to_string(x);
+  t.erase(t.find_last_not_of('0') + 1);
+  if (t.back() == '.') t.pop_back();
+  return t;
+}
+
 test::CommandResult report(const test::TempDir& dir, const std::string& inputs = "runs") {
   return test::run_shaker("report '" + (dir / inputs).string() + "' --out '" + (dir / "report").string() + "'");
 }
@@ -135,7 +142,8 @@ TEST(Report, SeedsOfAPointAreCombinedAsReplicates) {
   Row j = find_row(csv, {{"configuration", "native/paper_linear"}, {"quantity", "J_left"}});
   ASSERT_FALSE(j.empty());
   EXPECT_NEAR(std::stod(j["value"]), 1.1, 1e-12);
-  // Two seeds: half-width max(sqrt(0.1^2 + 0.1^2)/2, t(1) s/sqrt(2)) = 12.706 * 0.1.
+  // Two seeds 3.2 standard errors apart: the test finds an offset, and the random-effects
+  // half-width is t(1) times their spread, 12.706 * 0.1.
   EXPECT_NEAR(std::stod(j["hi"]) - 1.1, 12.706 * 0.1, 1e-3);
   EXPECT_EQ(j["seeds"], "2");
   EXPECT_EQ(j["cycles"], "400");
@@ -144,6 +152,32 @@ TEST(Report, SeedsOfAPointAreCombinedAsReplicates) {
   EXPECT_NE(md.find("| P1 | W/d 15, H/d 20, a/d "), std::string::npos) << md;
   EXPECT_NE(md.find(" | 15 | 20 |"), std::string::npos) << md;
   EXPECT_NE(md.find("2 (seeds 1 2)"), std::string::npos);
+}
+
+TEST(Report, TwoShortSeedsThatBothReadDownAreAFlowDownNotNoFlow) {
+  // A 200-cycle run of one scene and a two-seed sweep of 40 cycles at the Table 1 scene, both
+  // seeds reading down: pooled, the walls go down (the rule before pooling gave t(1) = 12.7 times
+  // their spread and the findings said "no wall flow").
+  test::TempDir dir;
+  fx::FakeRun single;
+  single.band = -0.09, single.band_half = 0.02;
+  single.write(dir / "runs" / "single");
+  for (int seed : {1, 2}) {
+    fx::FakeRun run;
+    run.spec = fx::table1_spec();
+    run.spec["run"]["measure_cycles"] = 40;
+    run.cycles = 40;
+    run.seed = seed;
+    run.band = seed == 1 ? -0.07 : -0.09;
+    run.band_half = 0.05;
+    run.write(dir / "runs" / ("s" + std::to_string(seed)));
+  }
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = read_text(dir / "report" / "report.md");
+  EXPECT_NE(md.find("the bed goes down at both side walls under native/paper_linear"), std::string::npos) << md.substr(0, 2000);
+  EXPECT_EQ(md.find("no wall flow"), std::string::npos) << md.substr(0, 2000);
 }
 
 TEST(Report, RunsShorterThanTwoHundredCyclesGiveNumbersButNoVerdict) {
@@ -451,6 +485,55 @@ TEST(Report, InclinedWallsFigureFollowsTheLeanAndZeroLeanIsTheVerticalContainer)
   EXPECT_NE(md.find("its surface_profile added to that run (the same final_state_hash)"), std::string::npos) << md;
   // The points table tells the leaning walls' points apart.
   EXPECT_NE(md.find("container.wall_tilt_deg=10"), std::string::npos);
+}
+
+TEST(Report, DirectionMapCallsEachPointAndFindsItsBoundaries) {
+  // Two leans x two shaking strengths: no flow at Γ 1.2, down at vertical walls and reversed at
+  // 10° at Γ 2 (the readings chosen so each call of docs/direction_map.md appears once).
+  test::TempDir dir;
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  struct P { double tilt, gamma, band, J; };
+  for (const P& q : {P{0, 1.2, -0.001, 0.01}, P{0, 2.0, -0.09, 0.3}, P{10, 1.2, 0.002, -0.01}, P{10, 2.0, 0.05, -0.2},
+                     P{5, 2.0, -0.02, -0.1}}) {
+    fx::FakeRun run;
+    run.spec["vibration"] = {{"frequency", 20}, {"gamma", q.gamma}};
+    if (q.tilt != 0) run.spec["container"]["wall_tilt_deg"] = q.tilt;
+    run.band = q.band, run.band_half = std::abs(q.band) > 0.01 ? 0.01 : 0.004;
+    run.J = q.J;
+    run.write(dir / "runs" / ("t" + fx_num(q.tilt) + "_g" + fx_num(q.gamma)));
+  }
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto csv = read_csv(dir / "report" / "direction_map.csv");
+  ASSERT_EQ(csv.size(), 5u);
+  auto call = [&](const std::string& tilt, const std::string& gamma) {
+    return find_row(csv, {{"tilt_deg", tilt}, {"gamma", gamma}})["direction"];
+  };
+  EXPECT_EQ(call("0", "1.2"), "none");
+  EXPECT_EQ(call("0", "2"), "down");
+  EXPECT_EQ(call("10", "2"), "up");
+  EXPECT_EQ(call("5", "2"), "unresolved");  // the band says down, J says up
+  const std::string md = read_text(dir / "report" / "report.md");
+  EXPECT_NE(md.find("between Γ 1.2 (none) and 2 (down)"), std::string::npos) << md;
+  EXPECT_NE(md.find("Γ 2: down → unresolved between 0° and 5°"), std::string::npos) << md;
+  EXPECT_NE(md.find("θ 10°, Γ 2"), std::string::npos);
+}
+
+TEST(Report, ALeanSweepCrossingAGammaSweepIsNoDirectionMap) {
+  // A lean sweep at one Γ and a Γ sweep at vertical walls share a scene but make no grid.
+  test::TempDir dir;
+  fx::EnvGuard claims("SHAKER_CLAIMS_FILE", (dir / "none.md").string());
+  for (auto [tilt, gamma] : {std::pair{0.0, 1.2}, std::pair{0.0, 2.0}, std::pair{5.0, 1.61}, std::pair{10.0, 1.61}}) {
+    fx::FakeRun run;
+    run.spec["vibration"] = {{"frequency", 20}, {"gamma", gamma}};
+    if (tilt != 0) run.spec["container"]["wall_tilt_deg"] = tilt;
+    run.band = -0.05;
+    run.write(dir / "runs" / ("t" + fx_num(tilt) + "_g" + fx_num(gamma)));
+  }
+  auto r = report(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "report" / "direction_map.csv"));
+  EXPECT_NE(read_text(dir / "report" / "report.md").find("no configuration has points over at least two values of Γ"), std::string::npos);
 }
 
 TEST(Report, InclinedWallsFitGivesTheStopOfAKnownDecay) {

@@ -69,14 +69,21 @@ Combined weighted_slope(const std::vector<double>& x, const std::vector<Combined
   for (std::size_t i = 0; i < xs.size(); ++i) sxx += ws[i] * (xs[i] - mx) * (xs[i] - mx), sxy += ws[i] * (xs[i] - mx) * (ys[i] - my);
   if (!(sxx > 0)) return note += ", no spread in x", out;
   out.value = sxy / sxx;
-  const double half = 1.96 / std::sqrt(sxx);
-  out.lo = out.value - half, out.hi = out.value + half;
   double chi2 = 0;
   for (std::size_t i = 0; i < xs.size(); ++i) {
     const double r = ys[i] - my - out.value * (xs[i] - mx);
     chi2 += ws[i] * r * r;
   }
-  note += ", weighted slope; χ²/dof = " + (xs.size() > 2 ? fmt(chi2 / static_cast<double>(xs.size() - 2)) : std::string("n/a"));
+  // Points that scatter about the line more than their errors say (chi2/dof > 1) carry a variance
+  // the errors miss: the slope's error is scaled by the Birge ratio sqrt(chi2/dof), and the scale,
+  // itself estimated from the n - 2 residuals, takes t with n - 2 dof.
+  const int dof = static_cast<int>(xs.size()) - 2;
+  const double birge = dof > 0 ? chi2 / dof : kNaN;
+  double half = 1.96 / std::sqrt(sxx);
+  if (dof > 0 && birge > 1) half = std::max(half, t975(dof) * std::sqrt(birge) / std::sqrt(sxx));
+  out.lo = out.value - half, out.hi = out.value + half;
+  note += ", weighted slope; χ²/dof = " + (dof > 0 ? fmt(birge) : std::string("n/a")) +
+          (dof > 0 && birge > 1 ? " (error scaled by its square root, t with " + std::to_string(dof) + " dof)" : "");
   return out;
 }
 
