@@ -89,8 +89,11 @@ std::vector<std::string> findings(const ResultSet& rs, const ClaimVerdicts& clai
   if (any_drag_down_flow || !drag_down_still.empty() || !drag_other_flow.empty()) {
     std::vector<std::string> parts;
     if (any_drag_down_flow)
-      parts.push_back("the net side-wall drag is downward wherever the walls carry the bed down (" + span(drag_flow) +
-                      " bed weights), as the paper's mechanism has it");
+      parts.push_back(std::string("at that scene the net side-wall drag is downward under ") +
+                      (drag_other_flow.empty() ? "every configuration" : std::to_string(drag_flow.size()) + " of the " +
+                                                                             std::to_string(drag_flow.size() + drag_other_flow.size()) +
+                                                                             " configurations") +
+                      " whose walls carry the bed down (" + span(drag_flow) + " bed weights), as the paper's mechanism has it");
     if (!drag_other_flow.empty()) parts.push_back("the walls flow down without a resolved downward drag under " + join(drag_other_flow));
     if (!drag_down_still.empty())
       parts.push_back("a downward drag comes without wall flow under " + join(drag_down_still) +
