@@ -3,6 +3,8 @@
 #include <cmath>
 #include <map>
 
+#include "results/flow_direction.h"
+
 namespace shaker::report {
 
 using nlohmann::json;
@@ -143,6 +145,15 @@ std::string direction_tally(const ResultSet& rs, int config, int point, Wall w) 
 Combined cell_quantity(const ResultSet& rs, int config, int point, Wall w, const std::string& key) {
   std::vector<SeedSample> v;
   const Quantity q = wall_quantity(w, key);
+  // Records with a wall band: a cell exists where the wall's pooled flow is resolved (the band's
+  // direction is down or up and J agrees in sign, results/flow_direction.h), and then every seed's
+  // centre counts. Records without one (definitions v1): the seeds whose J located a cell.
+  const WallFlow flow = wall_flow(rs, config, point, w);
+  if (flow.band.defined()) {
+    if (flow.call != "down" && flow.call != "up") return Combined{};
+    for (int i : rs.runs_at(config, point)) v.push_back(sample_of(rs.runs[static_cast<std::size_t>(i)].result, q));
+    return combine_seeds(v);
+  }
   for (int i : rs.runs_at(config, point)) {
     const json& r = rs.runs[static_cast<std::size_t>(i)].result;
     if (has_cell(r, w)) v.push_back(sample_of(r, q));
