@@ -138,6 +138,7 @@ std::string validate_point_summary(const json& point, bool detail) {
                        mm(number(p, {"diameter", "min"})) + " – " + mm(number(p, {"diameter", "max"}))) +
                       " (mean " + mm(d) + "), " + g(number(p, {"density"})) + " kg/m³, " + text(p, {"inertia"}) + " inertia";
   std::replace(discs.begin(), discs.end(), '_', '-');
+  if (p.value("packing", std::string()) == "triangular") discs += ", placed touching on a triangular lattice";
   line(o, "particles", discs);
   if (s.contains("container") && s["container"].is_object()) {
     const json& c = s["container"];

@@ -54,10 +54,39 @@ std::vector<ParticleInit> tilted_lattice(const Scene& s) {
   return out;
 }
 
+/// Touching discs of one diameter d on a triangular lattice between vertical walls: rows of
+/// n = floor(W/d) and n - 1 discs in turn (the shorter rows sit in the hollows of the longer),
+/// centred between the walls, rows d √3/2 apart from d/2 above the floor. No disc overlaps another
+/// or a wall; the only randomness is the seeded velocity jitter, so seeds differ once shaken.
+std::vector<ParticleInit> triangular_lattice(const Scene& s) {
+  Rng rng(s.seed);
+  const double d = s.particles.d_min, W = s.container.width;
+  const int n_long = static_cast<int>(std::floor(W / d * (1 + 1e-12)));
+  const double dy = d * std::sqrt(3.0) / 2;
+  const double v_jitter = 0.02 * std::sqrt(s.gravity * d);
+  std::vector<ParticleInit> out;
+  out.reserve(static_cast<std::size_t>(s.particles.count));
+  for (int row = 0; static_cast<int>(out.size()) < s.particles.count; ++row) {
+    const int n = row % 2 == 0 ? n_long : n_long - 1;
+    const double x0 = 0.5 * W - 0.5 * (n - 1) * d;
+    for (int col = 0; col < n && static_cast<int>(out.size()) < s.particles.count; ++col) {
+      ParticleInit p;
+      p.d = d;
+      p.x = x0 + col * d;
+      p.y = 0.5 * d + row * dy;
+      p.vx = rng.uniform(-v_jitter, v_jitter);
+      p.vy = rng.uniform(-v_jitter, v_jitter);
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<ParticleInit> initial_particles(const Scene& s) {
   if (!s.particles.list.empty()) return s.particles.list;
+  if (s.particles.packing == ParticleSpec::Packing::Triangular) return triangular_lattice(s);
   if (s.container.present && s.container.tilted()) return tilted_lattice(s);
   Rng rng(s.seed);
   const double W = s.container.width, dmax = s.particles.d_max, pitch = 1.05 * dmax;

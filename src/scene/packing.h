@@ -8,9 +8,10 @@
 
 namespace shaker {
 
-/// The explicit list, or a generated loose lattice: diameters uniform in [d_min, d_max], pitch
-/// 1.05 d_max, rows filled left to right from the floor up, a small seeded jitter in x and in
-/// velocity to break the lattice's symmetry. Container frame (floor at y = 0, left wall at x = 0).
+/// The explicit list, or a generated lattice: by default a loose one (diameters uniform in
+/// [d_min, d_max], pitch 1.05 d_max, rows filled left to right from the floor up, a small seeded
+/// jitter in x and in velocity to break the lattice's symmetry); with `packing: triangular` touching
+/// discs of one diameter on a triangular lattice. Container frame (floor at y = 0, left wall at x = 0).
 std::vector<ParticleInit> initial_particles(const Scene& scene);
 
 /// Reproducible across platforms (std distributions are not): SplitMix64 + uniform from raw bits.

@@ -38,6 +38,10 @@ struct ParticleSpec {
   double d_max = 1.1e-3;            ///< largest diameter (m)
   double density = 2500;            ///< kg/m^3
   Inertia inertia = Inertia::SolidSphere;
+  /// A generated bed's initial lattice: loose square rows of pitch 1.05 d_max with a seeded jitter
+  /// (settled from there), or touching discs of one diameter on a triangular lattice (the densest
+  /// packing of discs, for beds with few defects).
+  enum class Packing { LooseSquare, Triangular } packing = Packing::LooseSquare;
   std::vector<ParticleInit> list;   ///< explicit particles; when non-empty, count = list.size()
   std::string from_state;           ///< the state file the list came from ("" = none)
   /// A bed from a state file keeps the mean diameter of the scene that made it (the skin, the

@@ -143,6 +143,9 @@ void parse_particles(JsonObject o, Scene& s) {
         throw SpecError(path + "/min", "must be <= max (" + std::to_string(p.d_max) + "), got " + std::to_string(p.d_min));
     }
   }
+  p.packing = o.string("packing", {"loose_square", "triangular"}, "loose_square") == "triangular"
+                  ? ParticleSpec::Packing::Triangular
+                  : ParticleSpec::Packing::LooseSquare;
   std::string which = o.one_of({"count", "bed_depth_over_d", "list", "from_state"});
   if (which.empty()) throw SpecError(o.path_of("count"), "give one of count, bed_depth_over_d, list or from_state");
   const json* f = o.raw("from_state");
@@ -539,6 +542,16 @@ Scene parse_scene(const json& spec) {
       throw SpecError("/particles/bed_depth_over_d", "gives " + text_of(count) + " particles with the container's width (at most " +
                                                          text_of(kMaxParticles) + ", the limit of /particles/count)");
     s.particles.count = static_cast<int>(count);
+  }
+  if (s.particles.packing == ParticleSpec::Packing::Triangular) {
+    if (!s.particles.list.empty())
+      throw SpecError("/particles/packing", "places a generated bed: give count or bed_depth_over_d, not a list or a state file");
+    if (s.particles.d_min != s.particles.d_max)
+      throw SpecError("/particles/packing", "\"triangular\" needs discs of one diameter (particles.diameter a number)");
+    if (!s.container.present || s.container.tilted())
+      throw SpecError("/particles/packing", "\"triangular\" needs a container with vertical side walls");
+    if (s.container.width < 2 * s.particles.d_max)
+      throw SpecError("/container/width", "too narrow for a triangular lattice (at least 2 diameters)");
   }
   if (s.container.present && s.particles.list.empty()) {
     // Generated packing: particles on a loose square lattice of pitch 1.05 d_max must fit below

@@ -21,6 +21,7 @@ nlohmann::json scene_to_json(const Scene& s) {
                     {"density", s.particles.density},
                     {"inertia", s.particles.inertia == Inertia::Disc ? "disc" : "solid_sphere"},
                     {"explicit_list", !s.particles.list.empty()}};
+  if (s.particles.packing == ParticleSpec::Packing::Triangular) j["particles"]["packing"] = "triangular";
   if (s.container.present) {
     json walls = json::array();
     if (s.container.floor) walls.push_back("floor");
