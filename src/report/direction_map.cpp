@@ -59,7 +59,11 @@ MapReading read_point(const ResultSet& rs, int c, int p) {
   return r;
 }
 
-std::string wall_text(const WallFlow& w) { return w.call + " · " + fmt_interval(w.band) + " · J " + fmt(w.j.value); }
+/// "down (down 2/2) · -0.09 [-0.1, -0.08] · J 0.4": the call, the seeds' own wall-band directions,
+/// the pooled band displacement and J.
+std::string wall_text(const WallFlow& w, const std::string& tally) {
+  return w.call + (tally.empty() ? "" : " (" + tally + ")") + " · " + fmt_interval(w.band) + " · J " + fmt(w.j.value);
+}
 
 const char* kCalls[] = {"down", "up", "none", "unresolved", "mixed"};
 
@@ -174,9 +178,12 @@ Figure direction_map_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<
            "vertical_lo", "vertical_hi", "heap_over_d", "heap_lo", "heap_hi", "flight_deg", "period_cycles",
            "seeds_with_standing_waves", "seeds", "cycles", "pooling"});
   Table points;
-  points.caption = "Every point of the maps: the direction, each wall's call · pooled band displacement [d/cycle] · J "
+  points.caption = "Every point of the maps: the direction, each wall's call (the seeds' own wall-band directions) · pooled "
+                   "band displacement [d/cycle] · J "
                    "[particles/cycle], the side walls' along-wall drag and vertical force on the bed (M g), the heap (d), "
-                   "the flight per cycle, the bed's period and the seeds with standing waves.";
+                   "the flight per cycle, the bed's period and the seeds with standing waves. Two seeds that differ by "
+                   "more than their errors are pooled with t = 12.7 (docs/report.md, \"Seeds\"): a wall can then be "
+                   "unresolved although both seeds read one direction; a third seed decides it.";
   points.header = {"configuration", "θ", "Γ", "direction", "left wall", "right wall", "drag / M g", "vertical / M g", "heap [d]",
                    "flight [°]", "period", "waves", "seeds · cycles"};
   Table bounds;
@@ -204,7 +211,9 @@ Figure direction_map_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<
                csv_num(r.vertical.hi), csv_num(r.heap.value), csv_num(r.heap.lo), csv_num(r.heap.hi), csv_num(r.flight.value),
                r.period ? std::to_string(r.period) : "", r.waves >= 0 ? std::to_string(r.waves) : "", std::to_string(r.seeds),
                csv_num(r.cycles), pooling_name(r.left.band.pooling)});
-      points.rows.push_back({label, fmt(q.tilt_deg) + "°", fmt(q.gamma), r.call, wall_text(r.left), wall_text(r.right),
+      points.rows.push_back({label, fmt(q.tilt_deg) + "°", fmt(q.gamma), r.call,
+                             wall_text(r.left, direction_tally(rs, m.config, q.point, Wall::Left)),
+                             wall_text(r.right, direction_tally(rs, m.config, q.point, Wall::Right)),
                              fmt_interval(r.drag), fmt_interval(r.vertical), fmt_interval(r.heap), fmt(r.flight.value),
                              r.period ? std::to_string(r.period) : "n/a",
                              r.waves >= 0 ? std::to_string(r.waves) + "/" + std::to_string(r.seeds) : "n/a",
