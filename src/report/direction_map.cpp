@@ -245,13 +245,12 @@ Figure direction_map_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<
     std::string changes;
     for (double g : gammas) {
       const MapReading* zero = nullptr;
-      const MapReading* prev = nullptr;
       double prev_tilt = kNaN;
       std::string here;
       for (std::size_t i = 0; i < m.points.size(); ++i) {
         if (m.points[i].gamma != g || m.points[i].tilt_deg < 0) continue;
         if (m.points[i].tilt_deg == 0) {
-          zero = &readings[i], prev = zero, prev_tilt = 0;
+          zero = &readings[i], prev_tilt = 0;
           continue;
         }
         if (!zero) break;
@@ -259,7 +258,7 @@ Figure direction_map_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<
           here = zero->call + " → " + readings[i].call + " between " + fmt(prev_tilt) + "° and " + fmt(m.points[i].tilt_deg) + "°";
           break;
         }
-        prev = &readings[i], prev_tilt = m.points[i].tilt_deg;
+        prev_tilt = m.points[i].tilt_deg;
       }
       if (!zero) continue;
       if (here.empty()) here = zero->call + " at every measured outward lean";
