@@ -237,6 +237,16 @@ Figure inclined_walls_figure(const ResultSet& rs, const Gnuplot& gp, std::vector
             "centre's surface above the walls' [d] (> 0: a heap)",
             sweep_series(rs, wall_tilt_fields(), tilt, [&](int c, int p) { return combined(rs, c, p, heap_q); }), "0",
             "flat"};
+  // This figure is the Table 1 shaking (a/d = 1 at 20 Hz, Γ = 1.61): lean series at other Γ belong to
+  // the direction map (report/direction_map.h), and one fit of every run must not mix them.
+  auto table1_shaking = [&](const Series& se) {
+    for (const auto& p : se.points) {
+      const SceneFacts& f = rs.points[static_cast<std::size_t>(p.point)].facts;
+      if (!(std::abs(f.a_over_d - 1) < 0.01) || f.frequency_hz != 20) return false;
+    }
+    return true;
+  };
+  for (Axis* a : {&band, &drag, &heap}) std::erase_if(a->series, [&](const Series& se) { return !table1_shaking(se); });
   Csv csv({"configuration", "point", "tilt_deg", "band_left_d_per_cycle", "band_left_lo", "band_left_hi", "band_right_d_per_cycle",
            "band_right_lo", "band_right_hi", "direction_left", "direction_right", "net_drag_over_Mg", "net_drag_lo",
            "net_drag_hi", "down_up_ratio", "measured_H_over_d", "compaction_share_left_per_cycle", "onsets_total_per_cycle",
