@@ -22,14 +22,6 @@ nlohmann::json gated_bed(nlohmann::json windows) {
   return s;
 }
 
-std::string error_of(const nlohmann::json& spec) {
-  try {
-    parse_scene(spec);
-  } catch (const SpecError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(SideFrictionPhase, ParsesWindowsAndWrapsThrough360) {
   const Scene s = parse_scene(gated_bed({{265, 45}, {100, 120}}));
@@ -41,11 +33,11 @@ TEST(SideFrictionPhase, ParsesWindowsAndWrapsThrough360) {
 }
 
 TEST(SideFrictionPhase, BadWindowsNameTheField) {
-  EXPECT_NE(error_of(gated_bed({{10, 400}})).find("/materials/particle_wall/side_friction_phase_deg/0/1"), std::string::npos);
-  EXPECT_NE(error_of(gated_bed({{10, 10}})).find("/materials/particle_wall/side_friction_phase_deg/0: an empty window"),
+  EXPECT_NE(test::spec_error_of(gated_bed({{10, 400}})).find("/materials/particle_wall/side_friction_phase_deg/0/1"), std::string::npos);
+  EXPECT_NE(test::spec_error_of(gated_bed({{10, 10}})).find("/materials/particle_wall/side_friction_phase_deg/0: an empty window"),
             std::string::npos);
-  EXPECT_NE(error_of(gated_bed(nlohmann::json::array())).find("expected [[from_deg, to_deg]"), std::string::npos);
-  EXPECT_NE(error_of(gated_bed({{10, "x"}})).find("/side_friction_phase_deg/0"), std::string::npos);
+  EXPECT_NE(test::spec_error_of(gated_bed(nlohmann::json::array())).find("expected [[from_deg, to_deg]"), std::string::npos);
+  EXPECT_NE(test::spec_error_of(gated_bed({{10, "x"}})).find("/side_friction_phase_deg/0"), std::string::npos);
 }
 
 TEST(SideFrictionPhase, SideWallsRubOnlyInsideTheWindow) {

@@ -9,6 +9,7 @@
 
 #include "scene/packing.h"
 #include "scene/scene_json.h"
+#include "support/small_scenes.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -63,25 +64,17 @@ TEST(TriangularPacking, SeedsDifferOnlyInTheVelocityJitter) {
   EXPECT_NE(pa[10].vx, pb[10].vx);
 }
 
-std::string error_of(const json& spec) {
-  try {
-    parse_scene(spec);
-  } catch (const SpecError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(TriangularPacking, NeedsOneDiameterAndVerticalWalls) {
   json two = bed();
   two["particles"]["diameter"] = {{"min", 0.9e-3}, {"max", 1.1e-3}};
-  EXPECT_NE(error_of(two).find("/particles/packing"), std::string::npos) << error_of(two);
+  EXPECT_NE(test::spec_error_of(two).find("/particles/packing"), std::string::npos) << test::spec_error_of(two);
   json tilted = bed();
   tilted["container"]["wall_tilt_deg"] = 5;
-  EXPECT_NE(error_of(tilted).find("vertical side walls"), std::string::npos) << error_of(tilted);
+  EXPECT_NE(test::spec_error_of(tilted).find("vertical side walls"), std::string::npos) << test::spec_error_of(tilted);
   json unknown = bed();
   unknown["particles"]["packing"] = "hexagonal";
-  EXPECT_NE(error_of(unknown).find("/particles/packing"), std::string::npos) << error_of(unknown);
+  EXPECT_NE(test::spec_error_of(unknown).find("/particles/packing"), std::string::npos) << test::spec_error_of(unknown);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "scene/packing.h"
 #include "scene/scene_json.h"
 #include "backend/side_wall_frame.h"
+#include "support/small_scenes.h"
 #include "util/spec_error.h"
 
 namespace shaker {
@@ -27,14 +28,6 @@ json bed(json tilt) {
   return s;
 }
 
-std::string error_of(const json& spec) {
-  try {
-    parse_scene(spec);
-  } catch (const SpecError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(WallTilt, OneAngleLeansBothWalls) {
   const Scene s = parse_scene(bed(10));
@@ -56,37 +49,37 @@ TEST(WallTilt, NoTiltIsTheVerticalContainer) {
 }
 
 TEST(WallTilt, OutOfRangeNamesTheFieldAndTheRange) {
-  const std::string e = error_of(bed(80));
+  const std::string e = test::spec_error_of(bed(80));
   EXPECT_NE(e.find("/container/wall_tilt_deg"), std::string::npos) << e;
   EXPECT_NE(e.find("[-75, 75]"), std::string::npos) << e;
-  const std::string e2 = error_of(bed({{"left", 0}, {"right", -90}}));
+  const std::string e2 = test::spec_error_of(bed({{"left", 0}, {"right", -90}}));
   EXPECT_NE(e2.find("/container/wall_tilt_deg/right"), std::string::npos) << e2;
-  const std::string e3 = error_of(bed({{"left", 0}, {"rigth", 5}}));
+  const std::string e3 = test::spec_error_of(bed({{"left", 0}, {"rigth", 5}}));
   EXPECT_NE(e3.find("rigth"), std::string::npos) << e3;
-  const std::string e4 = error_of(bed("steep"));
+  const std::string e4 = test::spec_error_of(bed("steep"));
   EXPECT_NE(e4.find("/container/wall_tilt_deg"), std::string::npos) << e4;
 }
 
 TEST(WallTilt, TiltingAWallTheContainerLacksIsAnError) {
   json s = bed({{"left", 5}});
   s["container"]["walls"] = {"floor", "right"};
-  const std::string e = error_of(s);
+  const std::string e = test::spec_error_of(s);
   EXPECT_NE(e.find("tilts the left wall"), std::string::npos) << e;
 }
 
 TEST(WallTilt, WallsThatMeetBelowTheirTopAreRefused) {
   // W = 50 d, walls 100 d tall: leaning inward by 15 deg each they meet 93 d above the floor.
-  const std::string e = error_of(bed(-15));
+  const std::string e = test::spec_error_of(bed(-15));
   EXPECT_NE(e.find("/container/wall_tilt_deg"), std::string::npos) << e;
   EXPECT_NE(e.find("meet 93.3"), std::string::npos) << e;
-  EXPECT_EQ(error_of(bed(-12)), "");
+  EXPECT_EQ(test::spec_error_of(bed(-12)), "");
 }
 
 TEST(WallTilt, ABedTooLargeForAnInwardLeaningContainerIsRefused) {
   json s = bed(-12);
   // The walls would meet 117.6 d up: the triangle holds about 2 200 lattice points, not 3 000.
   s["particles"]["count"] = 3000;
-  const std::string e = error_of(s);
+  const std::string e = test::spec_error_of(s);
   EXPECT_NE(e.find("/container/wall_tilt_deg"), std::string::npos) << e;
   EXPECT_NE(e.find("no room"), std::string::npos) << e;
 }
@@ -123,10 +116,10 @@ TEST(WallTilt, ExplicitParticleBehindALeaningWallIsRefused) {
             {"container", {{"width", 0.05}, {"wall_height", 0.05}, {"wall_tilt_deg", {{"left", -20}}}}},
             {"materials", {{"particle_particle", {{"k_n", 5289}, {"nu_n", 0.008337}}}}},
             {"run", {{"duration", 0.01}}}};
-  const std::string e = error_of(s);
+  const std::string e = test::spec_error_of(s);
   EXPECT_NE(e.find("/particles/list/0/x"), std::string::npos) << e;
   s["particles"]["list"][0]["x"] = 0.0045;
-  EXPECT_EQ(error_of(s), "");
+  EXPECT_EQ(test::spec_error_of(s), "");
 }
 
 TEST(SideWallFrame, ProjectsALoadOntoTheWall) {

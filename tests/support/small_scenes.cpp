@@ -3,8 +3,19 @@
 #include <cmath>
 
 #include "scene/packing.h"
+#include "scene/scene_json.h"
+#include "util/spec_error.h"
 
 namespace shaker::test {
+
+std::string spec_error_of(const nlohmann::json& spec) {
+  try {
+    parse_scene(spec);
+  } catch (const SpecError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 nlohmann::json table1_materials() {
   return {{"particle_particle", {{"k_n", 5289}, {"nu_n", 8.337e-3}, {"k_t", 5289}, {"mu", 1.0}}},

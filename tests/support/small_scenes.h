@@ -1,6 +1,8 @@
 #pragma once
 // Small verification scenes shared by the backend tests (SI units, Table 1 materials unless stated).
 
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 namespace shaker::test {
@@ -18,6 +20,9 @@ nlohmann::json two_particle_collision(double d1, double d2, double v_rel, double
 /// shaken at 20 Hz, a = d (Table 1 materials, dt = 3.504 us): the threads' and the deferred
 /// kick's tests. A test adds its own "native" settings.
 nlohmann::json small_shaken_bed(int count, double width_over_d);
+
+/// The loader's message for `spec` (parse_scene's SpecError), or "" when it loads.
+std::string spec_error_of(const nlohmann::json& spec);
 
 /// 400 particles on a compressed triangular lattice (pitch 0.995 d_mean, diameters 0.9-1.1 mm
 /// drawn with Rng(seed), and with `random_vx` a horizontal velocity in +-0.02 m/s each): every
