@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "results/flow_direction.h"
 #include "results/format.h"
@@ -30,7 +31,7 @@ std::string family_key(const ResultSet& rs, int point, bool with_frequency) {
 struct MapReading {
   WallFlow left, right;
   std::string call;
-  Combined drag, vertical, heap, flight, lean_mean_band;
+  Combined drag, vertical, heap, flight, wall_mean_band;
   int period = 0;           ///< the largest period any seed shows (0: no bed_state)
   int waves = -1;           ///< seeds with standing waves (-1: no surface_profile)
   int seeds = 0;
@@ -42,7 +43,7 @@ MapReading read_point(const ResultSet& rs, int c, int p) {
   r.left = wall_flow(rs, c, p, Wall::Left);
   r.right = wall_flow(rs, c, p, Wall::Right);
   r.call = point_direction(r.left, r.right);
-  r.lean_mean_band = mean_of({r.left.band, r.right.band});
+  r.wall_mean_band = mean_of({r.left.band, r.right.band});
   r.drag = combined_over_weight(rs, c, p, block_quantity("wall_shear", "net_tangential_N"));
   r.vertical = combined_over_weight(rs, c, p, block_quantity("wall_shear", "net_vertical_N"));
   r.heap = combined(rs, c, p, block_quantity("surface_profile", "heap_over_d"));
@@ -76,7 +77,7 @@ Panel map_panel(const ResultSet& rs, const DirectionMap& m, const std::vector<Ma
   for (std::size_t i = 0; i < m.points.size(); ++i) {
     const MapReading& r = readings[i];
     if (r.call == "n/a") continue;
-    const double size = 0.8 + 2.2 * std::min(1.0, std::abs(r.lean_mean_band.value) / 0.15);
+    const double size = 0.8 + 2.2 * std::min(1.0, std::abs(r.wall_mean_band.value) / 0.15);
     by_call[r.call] << m.points[i].tilt_deg << ' ' << m.points[i].gamma << ' ' << (std::isfinite(size) ? size : 0.8) << '\n';
     if (r.period >= 2) period2 << m.points[i].tilt_deg << ' ' << m.points[i].gamma << '\n';
     if (r.waves > 0) waves << m.points[i].tilt_deg << ' ' << m.points[i].gamma << '\n';
@@ -191,7 +192,7 @@ Figure direction_map_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<
                    "the highest Γ without a resolved flow below the first with one), and at each Γ the first outward lean whose "
                    "call differs from the vertical walls' (between it and the lean before); reversals (up at the walls) anywhere.";
   bounds.header = {"configuration", "onset at θ = 0", "outward lean that changes the call, by Γ", "reversed (up) at", "points"};
-  std::map<std::pair<int, double>, const MapReading*> by_config_tilt_gamma;
+  std::map<std::tuple<int, double, double>, const MapReading*> by_config_tilt_gamma;  // (config, θ, Γ)
   std::vector<std::vector<MapReading>> all(maps.size());
   int panel_id = 0;
   for (std::size_t mi = 0; mi < maps.size(); ++mi) {
@@ -283,7 +284,7 @@ Figure direction_map_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<
                            "; rolls reversed (up at the walls) " + (n_up ? "at " + reversed : "nowhere") +
                            "; the wall flow at vertical walls starts " + onset + ".");
     for (std::size_t i = 0; i < m.points.size(); ++i)
-      by_config_tilt_gamma[{m.config, m.points[i].tilt_deg * 1000 + m.points[i].gamma}] = &readings[i];
+      by_config_tilt_gamma[{m.config, m.points[i].tilt_deg, m.points[i].gamma}] = &readings[i];
   }
   // Γ against a ω: points of a map's scene at another frequency, beside the map's point of the same
   // lean and Γ.
@@ -299,14 +300,14 @@ Figure direction_map_figure(const ResultSet& rs, const Gnuplot& gp, std::vector<
       const SceneFacts& f = rs.points[static_cast<std::size_t>(p)].facts;
       if (!rs.has(m.config, p) || f.frequency_hz == f_map || family_key(rs, p, true) != fam) continue;
       const double tilt = f.tilt_deg();
-      auto it = by_config_tilt_gamma.find({m.config, tilt * 1000 + f.gamma});
+      auto it = by_config_tilt_gamma.find({m.config, tilt, f.gamma});
       if (it == by_config_tilt_gamma.end()) continue;
       const MapReading here = read_point(rs, m.config, p);
       const SceneFacts& g = rs.points[static_cast<std::size_t>(m.points.front().point)].facts;
       velocity.rows.push_back({rs.configs[static_cast<std::size_t>(m.config)].label, fmt(tilt) + "°", fmt(f.gamma),
-                               fmt(f.frequency_hz) + " · " + fmt(f.a_omega_m_s), here.call, fmt_interval(here.lean_mean_band),
+                               fmt(f.frequency_hz) + " · " + fmt(f.a_omega_m_s), here.call, fmt_interval(here.wall_mean_band),
                                fmt(f_map) + " · " + fmt(g.a_omega_m_s * f.gamma / g.gamma), it->second->call,
-                               fmt_interval(it->second->lean_mean_band)});
+                               fmt_interval(it->second->wall_mean_band)});
     }
   }
   files.push_back({"direction_map.csv", csv.str()});
